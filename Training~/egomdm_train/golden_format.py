@@ -1,0 +1,50 @@
+"""Writer and reader of the golden-vector text files shared with the C# tests (Tests/Golden).
+
+Format, one entry a line: ``key: v0 v1 v2 ...`` with round-trip decimal numbers; ``#`` starts a comment.
+The C# side is Tests/Editor/Core/Support/GoldenFile.cs.
+"""
+from __future__ import annotations
+
+import os
+from typing import Dict, Iterable, Mapping
+
+import numpy as np
+
+GOLDEN_DIR = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "Tests", "Golden"))
+
+
+def _fmt(v) -> str:
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    return repr(float(v))
+
+
+def write_golden(name: str, entries: Mapping[str, Iterable], header: str = "", directory: str = GOLDEN_DIR) -> str:
+    """Writes ``entries`` (key -> numbers) to ``directory/name``; returns the path."""
+    os.makedirs(directory, exist_ok=True)
+    path = os.path.join(directory, name)
+    with open(path, "w", encoding="utf-8", newline="\n") as f:
+        for line in header.splitlines():
+            f.write("# " + line + "\n")
+        for key, values in entries.items():
+            if ":" in key or " " in key:
+                raise ValueError(f"golden key {key!r} may not contain ':' or spaces")
+            flat = np.asarray(values, dtype=np.float64).reshape(-1) if not isinstance(values, (int, float)) else [values]
+            if isinstance(values, np.ndarray) and np.issubdtype(values.dtype, np.integer):
+                flat = values.reshape(-1).tolist()
+            f.write(key + ": " + " ".join(_fmt(v) for v in flat) + "\n")
+    return path
+
+
+def read_golden(path: str) -> Dict[str, np.ndarray]:
+    out: Dict[str, np.ndarray] = {}
+    with open(path, encoding="utf-8") as f:
+        for n, raw in enumerate(f, 1):
+            line = raw.strip()
+            if not line or line.startswith("#"):
+                continue
+            key, sep, rest = line.partition(":")
+            if not sep:
+                raise ValueError(f"{path}:{n}: expected 'key: values'")
+            out[key.strip()] = np.array([float(t) for t in rest.split()], dtype=np.float64)
+    return out
