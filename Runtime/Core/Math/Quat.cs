@@ -62,6 +62,47 @@ namespace EgoMDM.Core
             return new Quat(unitAxis.x * s, unitAxis.y * s, unitAxis.z * s, c);
         }
 
+        /// <summary>
+        /// Rotation by <paramref name="yaw"/> radians about +Y: turns +Z (forward) towards +X (right) for a positive
+        /// yaw, so <c>YawRotation(yaw) * (0,0,1) = (sin yaw, 0, cos yaw)</c> (signals.md).
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static Quat YawRotation(float yaw) => new Quat(0f, MathF.Sin(0.5f * yaw), 0f, MathF.Cos(0.5f * yaw));
+
+        /// <summary>
+        /// Spherical interpolation along the shortest arc (b is negated when <c>dot(a, b) &lt; 0</c>); t is not
+        /// clamped. Nearly equal inputs use a normalised lerp, where slerp's sin(angle) division loses precision.
+        /// Non-unit inputs are normalised first (identity fallback).
+        /// </summary>
+        public static Quat Slerp(Quat a, Quat b, float t)
+        {
+            a = NormalizeSafe(a); b = NormalizeSafe(b);
+            float d = Dot(a, b);
+            if (d < 0f) { d = -d; b = new Quat(-b.x, -b.y, -b.z, -b.w); }
+            float wa, wb;
+            if (d > 0.9995f)
+            {
+                wa = 1f - t; wb = t;
+            }
+            else
+            {
+                float theta = MathF.Acos(d);
+                float invSin = 1f / MathF.Sin(theta);
+                wa = MathF.Sin((1f - t) * theta) * invSin;
+                wb = MathF.Sin(t * theta) * invSin;
+            }
+            return NormalizeSafe(new Quat(wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w));
+        }
+
+        /// <summary>Rotation angle in [0, pi] between two unit quaternions (sign-invariant).</summary>
+        public static float Angle(Quat a, Quat b)
+        {
+            float d = MathF.Abs(Dot(NormalizeSafe(a), NormalizeSafe(b)));
+            return 2f * MathF.Acos(MathF.Min(d, 1f));
+        }
+
+        public static Quat operator -(Quat q) => new Quat(-q.x, -q.y, -q.z, -q.w);
+
         public bool IsFinite => float.IsFinite(x) && float.IsFinite(y) && float.IsFinite(z) && float.IsFinite(w);
 
         public bool Equals(Quat o) => x == o.x && y == o.y && z == o.z && w == o.w;
