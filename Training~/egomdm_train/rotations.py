@@ -10,6 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
+# Below this length a rot6d column or a direction counts as degenerate (C# Rotation.DegenerateLength).
+DEGENERATE_LENGTH = 1e-6
 
 
 def _f64(a) -> np.ndarray:
@@ -129,7 +131,7 @@ def to_rot6d(q) -> np.ndarray:
     return np.concatenate([m[..., :, 0], m[..., :, 1]], axis=-1)
 
 
-def rot6d_to_matrix(r6, eps: float = 1e-9) -> np.ndarray:
+def rot6d_to_matrix(r6, eps: float = DEGENERATE_LENGTH) -> np.ndarray:
     """Gram-Schmidt (model.md step 1); identity where a column degenerates (shorter than ``eps``)."""
     r6 = _f64(r6)
     c0, c1 = r6[..., 0:3], r6[..., 3:6]
@@ -205,27 +207,31 @@ def slerp(a, b, t) -> np.ndarray:
 
 
 def any_perpendicular(v) -> np.ndarray:
-    """A unit vector perpendicular to ``v``: ``cross(v, X)`` normalised, or ``cross(v, Y)`` when ``v`` is
-    nearly along X. The C# core uses the same rule, so degenerate IK cases agree on both sides."""
-    v = normalize_vec(v, fallback=np.array([0.0, 0.0, 1.0]))
-    c = np.cross(v, np.array([1.0, 0.0, 0.0]))
-    use_y = np.linalg.norm(c, axis=-1, keepdims=True) < 1e-6
-    c = np.where(use_y, np.cross(v, np.array([0.0, 1.0, 0.0])), c)
-    return normalize_vec(c)
+    """A unit vector perpendicular to ``v``: ``cross(v, e)`` normalised, ``e`` the basis axis of ``v``'s
+    smallest absolute component (ties X, then Y, then Z); +X for a zero ``v``. Same rule as the C#
+    ``Rotation.AnyPerpendicular``, so degenerate IK cases agree on both sides."""
+    v = _f64(v)
+    a = np.abs(v)
+    ax, ay, az = a[..., 0:1], a[..., 1:2], a[..., 2:3]
+    e = np.where((ax <= ay) & (ax <= az), np.array([1.0, 0.0, 0.0]),
+                 np.where(ay <= az, np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])))
+    return normalize_vec(np.cross(v, e), fallback=np.array([1.0, 0.0, 0.0]))
 
 
 def from_to(a, b) -> np.ndarray:
     """Minimal rotation taking direction ``a`` onto direction ``b``. Identity when aligned or when either is
     zero; a half turn about ``any_perpendicular(a)`` when antiparallel."""
+    a, b = _f64(a), _f64(b)
+    zero = (np.linalg.norm(a, axis=-1, keepdims=True) < DEGENERATE_LENGTH) | \
+        (np.linalg.norm(b, axis=-1, keepdims=True) < DEGENERATE_LENGTH)
     a = normalize_vec(a)
     b = normalize_vec(b)
     d = np.sum(a * b, axis=-1, keepdims=True)
     c = np.cross(a, b)
     q = np.concatenate([c, 1.0 + d], axis=-1)
-    anti = (1.0 + d) < 1e-12
+    anti = d < -1.0 + 1e-6
     half = np.concatenate([any_perpendicular(a), np.zeros_like(d)], axis=-1)
     q = np.where(anti, half, q)
-    zero = (np.linalg.norm(a, axis=-1, keepdims=True) == 0) | (np.linalg.norm(b, axis=-1, keepdims=True) == 0)
     q = np.where(zero, IDENTITY, q)
     return normalize(q)
 
@@ -236,7 +242,8 @@ def swing_twist(q, axis):
     q = normalize(q)
     n = normalize_vec(axis)
     proj = np.sum(q[..., :3] * n, axis=-1, keepdims=True) * n
-    twist = normalize(np.concatenate([proj, q[..., 3:4]], axis=-1))
+    t = np.concatenate([proj, q[..., 3:4]], axis=-1)
+    twist = normalize(t)  # identity fallback when t vanishes (half turn perpendicular to n)
     swing = mul(q, conj(twist))
     return swing, twist
 
@@ -257,11 +264,15 @@ def yaw(angle) -> np.ndarray:
 
 def frame(a, h) -> np.ndarray:
     """body-model.md ``Frame(a, h)``: columns ``e_a``, ``e_h`` (h made perpendicular to a), ``e_a x e_h``.
-    Degenerate ``h`` (parallel to ``a`` or zero) falls back to ``any_perpendicular(a)``."""
-    ea = normalize_vec(a, fallback=np.array([0.0, 1.0, 0.0]))
+    Degenerate ``h`` (parallel to ``a`` or zero) uses ``any_perpendicular(e_a)``; a degenerate ``a`` gives
+    the identity (as the C# ``Rotation.Frame``)."""
+    a = _f64(a)
+    bad_a = ~(np.linalg.norm(a, axis=-1, keepdims=True) >= DEGENERATE_LENGTH)
+    ea = normalize_vec(a, fallback=np.array([1.0, 0.0, 0.0]))
     h = _f64(h)
     p = h - np.sum(h * ea, axis=-1, keepdims=True) * ea
     n = np.linalg.norm(p, axis=-1, keepdims=True)
-    ok = n > 1e-9
+    ok = n >= DEGENERATE_LENGTH
     eh = np.where(ok, p / np.where(ok, n, 1.0), any_perpendicular(ea))
-    return np.stack([ea, eh, np.cross(ea, eh)], axis=-1)
+    m = np.stack([ea, eh, np.cross(ea, eh)], axis=-1)
+    return np.where(bad_a[..., None], np.eye(3), m)
