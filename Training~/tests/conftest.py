@@ -1,0 +1,5 @@
+"""Lets ``pytest Training~/tests`` import ``egomdm_train`` from any working directory."""
+import os
+import sys
+
+sys.path.insert(0, os.path.abspath(os.path.join(os.path.dirname(__file__), "..")))
