@@ -221,7 +221,7 @@ def any_perpendicular(v) -> np.ndarray:
 def from_to(a, b) -> np.ndarray:
     """Minimal rotation taking direction ``a`` onto direction ``b``. Identity when aligned or when either is
     zero; a half turn about ``any_perpendicular(a)`` when antiparallel."""
-    a, b = _f64(a), _f64(b)
+    a, b = np.broadcast_arrays(_f64(a), _f64(b))
     zero = (np.linalg.norm(a, axis=-1, keepdims=True) < DEGENERATE_LENGTH) | \
         (np.linalg.norm(b, axis=-1, keepdims=True) < DEGENERATE_LENGTH)
     a = normalize_vec(a)

@@ -1,0 +1,215 @@
+"""The 125-float sample ``x`` of Documentation~/model.md: encoding from a ground-truth pose and decoding
+with the analytical limb IK. The C# ``PoseDecoder`` is the reference; this mirrors it, vectorised over frames.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Dict, Tuple
+
+import numpy as np
+
+from . import body as B
+from . import canonical as C
+from . import rotations as R
+
+X_DIM = 125
+
+# ---- layout (model.md "Sample layout") -------------------------------------------------------------------
+CONTACT_JOINTS = (7, 8, 10, 11)                    # L_ankle, R_ankle, L_foot, R_foot
+CONTACTS = slice(0, 4)
+PELVIS_POS = slice(4, 7)
+TORSO_ROT_JOINTS = (0, 3, 6, 9, 12, 15, 13, 14)    # pelvis (canonical global), then local rotations
+TORSO_ROT = slice(7, 55)
+END_ROT_JOINTS = (20, 21, 7, 8)                    # L_wrist, R_wrist, L_ankle, R_ankle (local)
+END_ROT = slice(55, 79)
+REL_POS_JOINTS = (18, 19, 20, 21, 4, 5, 7, 8)
+REL_POS = slice(79, 103)
+WRIST_IN_CTRL = slice(103, 109)
+TWIST_JOINTS = (16, 17, 18, 19, 1, 2, 4, 5)
+TWIST = slice(109, 125)
+
+# Joints whose local rotation comes straight from a rot6d block (the rest come from the IK or are identity).
+_ROT6D_JOINTS = TORSO_ROT_JOINTS + END_ROT_JOINTS
+_ROT6D_START = {j: 7 + 6 * i for i, j in enumerate(_ROT6D_JOINTS)}
+_REL_START = {j: 79 + 3 * i for i, j in enumerate(REL_POS_JOINTS)}
+_TWIST_START = {j: 109 + 2 * i for i, j in enumerate(TWIST_JOINTS)}
+
+# Contact ground truth: a joint moving less than this per 60 Hz frame is in contact.
+CONTACT_SPEED_PER_FRAME = 0.01
+
+HMD, LEFT, RIGHT = 0, 1, 2
+
+
+@dataclass
+class LimbSettings:
+    """Per-limb IK settings; defaults equal the C# ``LimbSettings.Default``."""
+    target_weight: float = 1.0     # 0 = the network's wrist, 1 = the controller-derived wrist
+    min_bend_degrees: float = 0.0  # bend 0 = straight limb
+    max_bend_degrees: float = 175.0
+    max_reach: float = 0.9999      # fraction of lu + ll, keeps the limb off the straight singularity
+
+
+@dataclass
+class IkSettings:
+    """Settings of the four limbs in ``body.LIMBS`` order: left arm, right arm, left leg, right leg."""
+    limbs: Tuple[LimbSettings, ...] = field(default_factory=lambda: tuple(LimbSettings() for _ in range(4)))
+
+
+def _as_devices(devices):
+    d = np.asarray(devices, dtype=np.float64)
+    return d[..., 0:3], R.normalize(d[..., 3:7])
+
+
+def contacts_from_positions(joints) -> np.ndarray:
+    """[n,4] ground-truth contacts (1/0) of L_ankle, R_ankle, L_foot, R_foot from joints [n,22,3]: the joint
+    moved less than 1 cm since the previous frame. Frame 0 has no previous frame and copies frame 1."""
+    p = np.asarray(joints, dtype=np.float64)[:, CONTACT_JOINTS, :]
+    n = p.shape[0]
+    out = np.zeros((n, 4))
+    if n >= 2:
+        step = np.linalg.norm(p[1:] - p[:-1], axis=-1)
+        out[1:] = step < CONTACT_SPEED_PER_FRAME
+        out[0] = out[1]
+    elif n == 1:
+        out[0] = 1.0
+    return out
+
+
+def twist_axis(offsets, j: int) -> np.ndarray:
+    """Rest axis of joint ``j``'s twist: its main child's offset direction."""
+    o = np.asarray(offsets, dtype=np.float64)[B.MAIN_CHILD[j]]
+    return o / np.linalg.norm(o)
+
+
+def encode(local_rot, root_pos, offsets, devices, contacts) -> np.ndarray:
+    """Ground truth -> x [n,125] (float64).
+
+    local_rot [n,22,4] (entry 0 = the pelvis' global rotation), root_pos [n,3], offsets [22,3],
+    devices [n,3,7] (world position + quaternion of HMD, left, right controller), contacts [n,4].
+    """
+    local_rot = R.normalize(local_rot)
+    offsets = np.asarray(offsets, dtype=np.float64)
+    n = local_rot.shape[0]
+    pos, glob = B.fk(offsets, root_pos, local_rot)
+    dpos, drot = _as_devices(devices)
+    origin, _, yq = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
+    iy = R.conj(yq)
+    x = np.zeros((n, X_DIM))
+    x[:, CONTACTS] = np.asarray(contacts, dtype=np.float64)
+    x[:, PELVIS_POS] = R.rotate(iy, pos[:, 0] - origin)
+    for j in _ROT6D_JOINTS:
+        q = R.mul(iy, glob[:, 0]) if j == 0 else local_rot[:, j]
+        s = _ROT6D_START[j]
+        x[:, s:s + 6] = R.to_rot6d(q)
+    for j in REL_POS_JOINTS:
+        s = _REL_START[j]
+        x[:, s:s + 3] = R.rotate(iy, pos[:, j] - pos[:, 0])
+    for side, wrist in ((LEFT, 20), (RIGHT, 21)):
+        s = 103 + 3 * (side - 1)
+        x[:, s:s + 3] = R.rotate(R.conj(drot[:, side]), pos[:, wrist] - dpos[:, side])
+    for j in TWIST_JOINTS:
+        th = R.twist_angle(local_rot[:, j], twist_axis(offsets, j))
+        s = _TWIST_START[j]
+        x[:, s] = np.cos(th)
+        x[:, s + 1] = np.sin(th)
+    return x
+
+
+# ---- decoding --------------------------------------------------------------------------------------------
+
+def _reach_for_bend(lu, ll, bend_rad):
+    # law of cosines with the interior angle pi - bend
+    return np.sqrt(np.maximum(lu * lu + ll * ll + 2.0 * lu * ll * np.cos(bend_rad), 0.0))
+
+
+def _unit_or(v, fallback, eps):
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    ok = n >= eps
+    return np.where(ok, v / np.where(ok, n, 1.0), fallback), ok
+
+
+def solve_limb(p_a, g_parent, offsets, limb: int, mid_target, child_target, g_pole, settings: LimbSettings):
+    """Orbit refinement of one limb (model.md step 4), vectorised over frames: the mid joint on the circle of
+    reachable positions closest to the predicted ``mid_target``. Returns (mid', child') in world space;
+    ``decode`` turns them into swing/twist rotations (step 5). ``g_pole`` is the world pole direction used
+    when the predicted mid joint lies on the parent-child axis."""
+    a, b, c = B.LIMBS[limb]
+    lu = float(np.linalg.norm(offsets[b]))
+    ll = float(np.linalg.norm(offsets[c]))
+    d = child_target - p_a
+    dist = np.linalg.norm(d, axis=-1)
+    lo = max(abs(lu - ll), 1e-4)
+    hi = (lu + ll) * settings.max_reach
+    r = np.clip(dist, lo, hi)
+    r_bend_min = _reach_for_bend(lu, ll, np.radians(settings.max_bend_degrees))
+    r_bend_max = _reach_for_bend(lu, ll, np.radians(settings.min_bend_degrees))
+    r = np.minimum(np.maximum(r, r_bend_min), r_bend_max)
+    rest_dir = R.rotate(g_parent, offsets[b] / lu)
+    u, _ = _unit_or(d, rest_dir, 1e-6)
+    cos_phi = np.clip((lu * lu + r * r - ll * ll) / (2.0 * lu * r), -1.0, 1.0)
+    sin_phi = np.sqrt(1.0 - cos_phi * cos_phi)
+    w = mid_target - p_a
+    perp = w - np.sum(w * u, axis=-1, keepdims=True) * u
+    pole = g_pole - np.sum(g_pole * u, axis=-1, keepdims=True) * u
+    pole, _ = _unit_or(pole, R.any_perpendicular(u), 1e-6)
+    v, _ = _unit_or(perp, pole, 1e-6)
+    mid = p_a + lu * (u * cos_phi[..., None] + v * sin_phi[..., None])
+    child = p_a + r[..., None] * u
+    return mid, child
+
+
+def _twist_theta(x, j):
+    s = _TWIST_START[j]
+    return np.arctan2(x[:, s + 1], x[:, s])
+
+
+def _swing_twist_rotation(g_parent, offset, target_vec, theta):
+    l = R.rotate(R.conj(g_parent), target_vec)
+    return R.mul(R.from_to(offset, l), R.from_axis_angle(offset, theta))
+
+
+def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[str, np.ndarray]:
+    """x [n,125] (de-normalised), devices [n,3,7] world poses, masks [n,2] (1 = controller tracked),
+    offsets [22,3] -> dict(positions [n,22,3], local_rot [n,22,4], global_rot [n,22,4], contacts [n,4],
+    root_pos [n,3]). Non-finite x entries are treated as 0 (documented fallback: the decoded pose stays
+    finite; rot6d blocks of zeros decode to identity)."""
+    if ik_settings is None:
+        ik_settings = IkSettings()
+    x = np.nan_to_num(np.asarray(x, dtype=np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    offsets = np.asarray(offsets, dtype=np.float64)
+    n = x.shape[0]
+    dpos, drot = _as_devices(devices)
+    masks = np.asarray(masks, dtype=np.float64).reshape(n, 2)
+    origin, _, yq = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
+
+    local = R.identity((n, B.NUM_JOINTS))
+    for j in _ROT6D_JOINTS:
+        s = _ROT6D_START[j]
+        local[:, j] = R.from_rot6d(x[:, s:s + 6])
+    local[:, 0] = R.mul(yq, local[:, 0])
+    p0 = origin + R.rotate(yq, x[:, PELVIS_POS])
+
+    # Torso (and the limbs' roots) by FK; limb rotations are still identity, so only their parents are valid.
+    pos, glob = B.fk(offsets, p0, local)
+
+    for limb, (a, b, c) in enumerate(B.LIMBS):
+        st = ik_settings.limbs[limb]
+        pa = B.PARENTS[a]
+        mid_t = p0 + R.rotate(yq, x[:, _REL_START[b]:_REL_START[b] + 3])
+        child_t = p0 + R.rotate(yq, x[:, _REL_START[c]:_REL_START[c] + 3])
+        if limb in (B.LEFT_ARM, B.RIGHT_ARM):
+            side = LEFT if limb == B.LEFT_ARM else RIGHT
+            s = 103 + 3 * (side - 1)
+            ctrl_t = dpos[:, side] + R.rotate(drot[:, side], x[:, s:s + 3])
+            w = st.target_weight * (masks[:, side - 1] > 0.5)
+            child_t = child_t + w[:, None] * (ctrl_t - child_t)
+            g_pole = R.rotate(glob[:, pa], np.array([0.0, 0.0, -1.0]))
+        else:
+            g_pole = R.rotate(glob[:, 0], np.array([0.0, 0.0, 1.0]))
+        mid, child = solve_limb(pos[:, a], glob[:, pa], offsets, limb, mid_t, child_t, g_pole, st)
+        local[:, a] = _swing_twist_rotation(glob[:, pa], offsets[b], mid - pos[:, a], _twist_theta(x, a))
+        g_a = R.mul(glob[:, pa], local[:, a])
+        local[:, b] = _swing_twist_rotation(g_a, offsets[c], child - mid, _twist_theta(x, b))
+
+    pos, glob = B.fk(offsets, p0, local)
+    return dict(positions=pos, local_rot=local, global_rot=glob, contacts=x[:, CONTACTS].copy(), root_pos=p0)

@@ -1,0 +1,164 @@
+import numpy as np
+
+from egomdm_train import body as B
+from egomdm_train import rotations as R
+from egomdm_train import sample as S
+
+
+def _pose(rng, n):
+    """Random plausible poses: joint rotations of up to ~1 rad, elbows/knees bent 10..160 degrees."""
+    q = R.from_rotvec(rng.normal(scale=0.4, size=(n, 22, 3)))
+    q[:, 10:12] = R.IDENTITY
+    for j, axis in ((18, [0, 1, 0]), (19, [0, 1, 0]), (4, [1, 0, 0]), (5, [1, 0, 0])):
+        bend = np.radians(rng.uniform(10, 160, size=n))
+        sign = -1.0 if j in (18, 4, 5) else 1.0
+        twist = R.from_axis_angle(B.REST_DIRECTION[j], rng.uniform(-1, 1, size=n))
+        q[:, j] = R.mul(R.from_axis_angle(np.array(axis, float), sign * bend), twist)
+    return q
+
+
+def _scene(seed=0, n=120):
+    rng = np.random.default_rng(seed)
+    o = B.default_offsets() * rng.uniform(0.85, 1.15, size=(22, 1))
+    q = _pose(rng, n)
+    root = rng.normal(size=(n, 3))
+    pos, glob = B.fk(o, root, q)
+    dev = np.zeros((n, 3, 7))
+    dev[:, 0, :3] = pos[:, 15] + R.rotate(glob[:, 15], [0, 0.08, 0.09])
+    dev[:, 0, 3:] = glob[:, 15]
+    for side, wrist in ((1, 20), (2, 21)):
+        dev[:, side, 3:] = glob[:, wrist]
+        dev[:, side, :3] = pos[:, wrist] + R.rotate(glob[:, wrist], [0.08 * (2 * side - 3), -0.03, 0])
+    return o, q, root, pos, glob, dev
+
+
+def test_layout_blocks_tile_the_sample():
+    used = np.zeros(S.X_DIM, int)
+    for sl in (S.CONTACTS, S.PELVIS_POS, S.TORSO_ROT, S.END_ROT, S.REL_POS, S.WRIST_IN_CTRL, S.TWIST):
+        used[sl] += 1
+    assert np.all(used == 1)
+
+
+def test_decode_of_encode_reproduces_ground_truth():
+    o, q, root, pos, glob, dev = _scene()
+    x = S.encode(q, root, o, dev, S.contacts_from_positions(pos))
+    for masks in (np.ones((len(q), 2)), np.zeros((len(q), 2))):
+        d = S.decode(x, dev, masks, o)
+        assert np.abs(d["positions"] - pos).max() < 1e-4
+        assert np.abs(np.abs(R.dot(d["local_rot"], q)) - 1).max() < 1e-8
+        assert np.abs(d["root_pos"] - root).max() < 1e-9
+
+
+def test_encode_is_invariant_to_global_yaw_and_floor_translation():
+    o, q, root, pos, glob, dev = _scene(1, 30)
+    x = S.encode(q, root, o, dev, np.zeros((30, 4)))
+    g, t = R.yaw(2.2), np.array([1.5, 0.0, -0.7])
+    q2 = q.copy()
+    q2[:, 0] = R.mul(g, q[:, 0])
+    dev2 = dev.copy()
+    dev2[..., :3] = R.rotate(g, dev[..., :3]) + t
+    dev2[..., 3:] = R.mul(g, dev[..., 3:])
+    x2 = S.encode(q2, R.rotate(g, root) + t, o, dev2, np.zeros((30, 4)))
+    assert np.abs(x2 - x).max() < 1e-9
+
+
+def test_tracked_controller_moves_the_wrist_onto_its_target():
+    o, q, root, pos, glob, dev = _scene(2, 40)
+    x = S.encode(q, root, o, dev, np.zeros((40, 4)))
+    x[:, S._REL_START[20]:S._REL_START[20] + 3] += 0.05   # network's left wrist is off by ~9 cm
+    d = S.decode(x, dev, np.ones((40, 2)), o)
+    assert np.abs(d["positions"][:, 20] - pos[:, 20]).max() < 1e-4
+    d = S.decode(x, dev, np.array([[0.0, 1.0]] * 40), o)   # masked: the network's wrist wins
+    assert np.linalg.norm(d["positions"][:, 20] - pos[:, 20], axis=-1).min() > 0.01
+    half = S.IkSettings(limbs=(S.LimbSettings(target_weight=0.5),) + S.IkSettings().limbs[1:])
+    d = S.decode(x, dev, np.ones((40, 2)), o, half)
+    err = np.linalg.norm(d["positions"][:, 20] - pos[:, 20], axis=-1)
+    assert np.all((err > 0.02) & (err < 0.06))
+
+
+def _limb_case(rng, n):
+    o = B.default_offsets()
+    pa = np.zeros((n, 3))
+    g_parent = R.normalize(rng.normal(size=(n, 4)))
+    child = rng.normal(size=(n, 3)) * 0.4
+    mid = rng.normal(size=(n, 3)) * 0.3
+    pole = R.rotate(g_parent, [0, 0, -1.0])
+    return o, pa, g_parent, mid, child, pole
+
+
+def test_orbit_mid_joint_matches_brute_force_and_keeps_lengths():
+    rng = np.random.default_rng(5)
+    n = 50
+    o, pa, gp, mid_t, child_t, pole = _limb_case(rng, n)
+    st = S.LimbSettings()
+    mid, child = S.solve_limb(pa, gp, o, B.LEFT_ARM, mid_t, child_t, pole, st)
+    lu, ll = np.linalg.norm(o[18]), np.linalg.norm(o[20])
+    assert np.allclose(np.linalg.norm(mid - pa, axis=-1), lu, atol=1e-9)
+    assert np.allclose(np.linalg.norm(child - mid, axis=-1), ll, atol=1e-9)
+    phis = np.linspace(0, 2 * np.pi, 10000, endpoint=False)
+    for i in range(n):
+        # independent parameterisation of the circle of mid joints around the clamped parent-child axis
+        c = child[i] - pa[i]
+        r = np.linalg.norm(c)
+        u = c / r
+        h = (lu * lu + r * r - ll * ll) / (2 * r)
+        rho = np.sqrt(max(lu * lu - h * h, 0))
+        e1 = np.cross(u, [0.3, 0.5, 0.8])
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(u, e1)
+        circle = pa[i] + h * u + rho * (np.cos(phis)[:, None] * e1 + np.sin(phis)[:, None] * e2)
+        best = circle[np.argmin(np.linalg.norm(circle - mid_t[i], axis=-1))]
+        assert np.linalg.norm(best - mid[i]) < 2 * np.pi * rho / 10000 + 1e-9
+
+
+def test_unreachable_and_degenerate_targets_are_clamped_and_finite():
+    o = B.default_offsets()
+    lu, ll = np.linalg.norm(o[18]), np.linalg.norm(o[20])
+    gp = R.identity((4,))
+    pa = np.zeros((4, 3))
+    child_t = np.array([[-5.0, 0, 0], [0, 0, 0], [-0.3, 0, 0], [-1e-9, 0, 0]])
+    mid_t = np.array([[-2.0, 0, 0], [0, 0, 0], [-0.1, 0, 0], [0, 0, 0]])  # on the axis, or at the parent
+    pole = np.tile([0, 0, -1.0], (4, 1))
+    mid, child = S.solve_limb(pa, gp, o, B.LEFT_ARM, mid_t, child_t, pole, S.LimbSettings())
+    assert np.all(np.isfinite(mid)) and np.all(np.isfinite(child))
+    assert np.allclose(child[0], [-(lu + ll) * 0.9999, 0, 0])
+    # mid on the axis bends towards the pole (-Z for arms)
+    assert mid[2, 2] < -0.05 and mid[0, 2] < 0
+    # target at the parent: rest direction (-X for the left arm), shortest reach the bend limit allows
+    r_min = np.sqrt(lu * lu + ll * ll + 2 * lu * ll * np.cos(np.radians(175)))
+    assert np.allclose(child[1], [-r_min, 0, 0])
+    assert np.allclose(np.linalg.norm(mid - pa, axis=-1), lu)
+    assert np.allclose(np.linalg.norm(child - mid, axis=-1), ll)
+
+
+def test_bend_limits_clamp_reach():
+    o = B.default_offsets()
+    lu, ll = np.linalg.norm(o[4]), np.linalg.norm(o[7])
+    st = S.LimbSettings(min_bend_degrees=20, max_bend_degrees=90)
+    child_t = np.array([[0, -1.0, 0], [0, -0.05, 0]])
+    mid, child = S.solve_limb(np.zeros((2, 3)), R.identity((2,)), o, B.LEFT_LEG, child_t * 0.5, child_t,
+                              np.tile([0, 0, 1.0], (2, 1)), st)
+    r = np.linalg.norm(child, axis=-1)
+    assert np.allclose(r, [np.sqrt(lu**2 + ll**2 + 2 * lu * ll * np.cos(np.radians(20))), np.hypot(lu, ll)])
+
+
+def test_decode_bad_input_stays_finite():
+    o, q, root, pos, glob, dev = _scene(3, 5)
+    x = np.zeros((5, S.X_DIM))
+    x[1] = np.nan
+    x[2] = 1e30
+    d = S.decode(x, dev, np.ones((5, 2)), o)
+    for k in ("positions", "local_rot", "global_rot"):
+        assert np.all(np.isfinite(d[k]))
+    for j in range(1, 22):
+        bl = np.linalg.norm(d["positions"][:, j] - d["positions"][:, B.PARENTS[j]], axis=-1)
+        assert np.allclose(bl[[0, 1, 3, 4]], np.linalg.norm(o[j]))
+
+
+def test_contacts_from_positions_fixture():
+    j = np.zeros((4, 22, 3))
+    j[1, 7] = [0.005, 0, 0]      # L_ankle moves 5 mm: contact
+    j[2, 8] = [0.0, 0.02, 0]     # R_ankle moves 2 cm at frame 2, back at frame 3
+    j[:, 10, 0] = [0, 0.02, 0.04, 0.06]
+    c = S.contacts_from_positions(j)
+    assert c.tolist() == [[1, 1, 0, 1], [1, 1, 0, 1], [1, 0, 0, 1], [1, 0, 0, 1]]
