@@ -1,0 +1,141 @@
+"""Evaluation metrics of the seed (section 3) in the seed's units, on joint positions [n,22,3] in metres at
+60 fps. Every metric is a mean over (joint, frame) terms; ``MetricAccumulator`` sums the terms over clips
+so a data set's figure weights every term equally (no per-clip averaging).
+
+Definitions (``p`` prediction, ``g`` ground truth, ``dt = 1/60``):
+- PE of a joint group (MPJPE all 22, UPE upper 14, LPE lower 8, HPE hands, RPE root): mean over group joints
+  and frames of ``|p - g|``, cm. No alignment.
+- MPJVE: mean over joints and frames t >= 1 of ``|(p_t - p_{t-1}) - (g_t - g_{t-1})| / dt``, cm/s.
+- Jitter: mean over joints and frames t >= 3 of ``|p_t - 3 p_{t-1} + 3 p_{t-2} - p_{t-3}| / dt^3``, in
+  10^2 m/s^3 (the m/s^3 value divided by 100).
+- Skate: over the (joint, frame t >= 1) pairs of ankles and feet (7, 8, 10, 11) where the ground-truth joint
+  moved less than 1 cm since t-1, the mean horizontal (XZ) displacement of the predicted joint, cm.
+- Ground: per frame ``h = min_j p_y`` (the floor is y = 0). Penetration = mean over frames of ``max(-h, 0)``,
+  floating = mean over frames of ``max(h, 0)``; Ground = (penetration + floating) / 2, cm.
+- Diversity: for S samples of the same input, mean over pairs i < j of the mean over lower-body joints and
+  frames of ``|p_i - p_j|``, cm.
+- HPE-masked: mean over (hand, frame) pairs where that hand's controller position is masked of ``|p - g|``
+  of the hand joint (20 left, 21 right), cm; NaN when nothing was masked.
+"""
+from __future__ import annotations
+
+from typing import Dict, Optional
+
+import numpy as np
+
+from . import body as B
+
+FPS = 60.0
+CONTACT_THRESHOLD_M = 0.01
+FOOT_JOINTS = (7, 8, 10, 11)
+CM = 100.0
+
+GROUPS = {"MPJPE": tuple(range(22)), "UPE": B.UPPER, "LPE": B.LOWER, "HPE": B.HANDS, "RPE": B.ROOT}
+ORDER = ("MPJPE", "UPE", "LPE", "HPE", "RPE", "MPJVE", "Jitter", "Skate", "Ground", "Penetration", "Floating",
+         "HPE_masked", "Diversity")
+
+
+def _pe_terms(pred, gt, joints):
+    d = np.linalg.norm(pred[:, joints] - gt[:, joints], axis=-1)
+    return d.sum() * CM, d.size
+
+
+def _mpjve_terms(pred, gt):
+    if len(pred) < 2:
+        return 0.0, 0
+    d = np.linalg.norm(np.diff(pred, axis=0) - np.diff(gt, axis=0), axis=-1) * FPS
+    return d.sum() * CM, d.size
+
+
+def _jitter_terms(pred):
+    if len(pred) < 4:
+        return 0.0, 0
+    j3 = pred[3:] - 3.0 * pred[2:-1] + 3.0 * pred[1:-2] - pred[:-3]
+    d = np.linalg.norm(j3, axis=-1) * FPS ** 3 / 100.0
+    return d.sum(), d.size
+
+
+def _skate_terms(pred, gt):
+    if len(pred) < 2:
+        return 0.0, 0
+    g = gt[:, FOOT_JOINTS]
+    p = pred[:, FOOT_JOINTS]
+    contact = np.linalg.norm(g[1:] - g[:-1], axis=-1) < CONTACT_THRESHOLD_M
+    step = p[1:] - p[:-1]
+    horiz = np.hypot(step[..., 0], step[..., 2])
+    return horiz[contact].sum() * CM, int(contact.sum())
+
+
+def _ground_terms(pred):
+    h = pred[..., 1].min(axis=-1)
+    return np.maximum(-h, 0.0).sum() * CM, np.maximum(h, 0.0).sum() * CM, h.size
+
+
+def _masked_hand_terms(pred, gt, masks):
+    if masks is None:
+        return 0.0, 0
+    masks = np.asarray(masks).reshape(len(pred), 2)
+    s, c = 0.0, 0
+    for side, joint in ((0, 20), (1, 21)):
+        sel = masks[:, side] < 0.5
+        if sel.any():
+            d = np.linalg.norm(pred[sel, joint] - gt[sel, joint], axis=-1)
+            s += d.sum() * CM
+            c += d.size
+    return s, c
+
+
+def diversity(samples) -> float:
+    """samples [S, n, 22, 3] -> cm (0 for fewer than two samples)."""
+    s = np.asarray(samples, dtype=np.float64)[:, :, B.LOWER]
+    S = s.shape[0]
+    if S < 2:
+        return 0.0
+    vals = [np.linalg.norm(s[i] - s[j], axis=-1).mean() for i in range(S) for j in range(i + 1, S)]
+    return float(np.mean(vals) * CM)
+
+
+class MetricAccumulator:
+    """Sums metric terms over clips; ``add`` one clip at a time (derivatives never cross clip borders)."""
+
+    def __init__(self):
+        self._sum: Dict[str, float] = {}
+        self._cnt: Dict[str, int] = {}
+        self._div = []
+
+    def _put(self, key, s, c):
+        self._sum[key] = self._sum.get(key, 0.0) + float(s)
+        self._cnt[key] = self._cnt.get(key, 0) + int(c)
+
+    def add(self, pred, gt, masks: Optional[np.ndarray] = None):
+        pred = np.asarray(pred, dtype=np.float64)
+        gt = np.asarray(gt, dtype=np.float64)
+        for k, joints in GROUPS.items():
+            self._put(k, *_pe_terms(pred, gt, list(joints)))
+        self._put("MPJVE", *_mpjve_terms(pred, gt))
+        self._put("Jitter", *_jitter_terms(pred))
+        self._put("Skate", *_skate_terms(pred, gt))
+        pen, flo, c = _ground_terms(pred)
+        self._put("Penetration", pen, c)
+        self._put("Floating", flo, c)
+        self._put("HPE_masked", *_masked_hand_terms(pred, gt, masks))
+
+    def add_diversity(self, samples):
+        """One input's S samples [S, n, 22, 3]; the reported value is the mean over inputs."""
+        self._div.append(diversity(samples))
+
+    def result(self) -> Dict[str, float]:
+        out = {}
+        for k in self._sum:
+            out[k] = self._sum[k] / self._cnt[k] if self._cnt[k] else float("nan")
+        if "Penetration" in out:
+            out["Ground"] = 0.5 * (out["Penetration"] + out["Floating"])
+        out["Diversity"] = float(np.mean(self._div)) if self._div else float("nan")
+        return {k: out[k] for k in ORDER if k in out}
+
+
+def compute(pred, gt, masks=None) -> Dict[str, float]:
+    """All metrics of one clip (pred, gt [n,22,3] metres; masks [n,2] 1 = tracked)."""
+    acc = MetricAccumulator()
+    acc.add(pred, gt, masks)
+    return acc.result()

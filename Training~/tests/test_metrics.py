@@ -1,0 +1,76 @@
+import numpy as np
+import pytest
+
+from egomdm_train import metrics as M
+
+
+def test_position_errors_by_group():
+    gt = np.zeros((4, 22, 3))
+    pred = gt.copy()
+    pred[:, 0] = [0.03, 0.04, 0.0]      # 5 cm on the root only
+    pred[:, 7] = [0.0, 0.0, 0.10]       # 10 cm on L_ankle (lower)
+    r = M.compute(pred, gt)
+    assert r["MPJPE"] == pytest.approx(15 / 22)
+    assert r["UPE"] == pytest.approx(5 / 14)
+    assert r["LPE"] == pytest.approx(10 / 8)
+    assert r["RPE"] == pytest.approx(5)
+    assert r["HPE"] == pytest.approx(0)
+    assert r["MPJVE"] == pytest.approx(0)  # constant offsets have no velocity error
+
+
+def test_velocity_jitter_skate_on_linear_drift():
+    t = np.arange(6, dtype=float)
+    gt = np.zeros((6, 22, 3))
+    pred = np.zeros((6, 22, 3))
+    pred[..., 0] = 0.01 * t[:, None]    # every joint drifts 1 cm per frame along X
+    r = M.compute(pred, gt)
+    assert r["MPJVE"] == pytest.approx(60.0)   # 1 cm/frame * 60 frames/s
+    assert r["Jitter"] == pytest.approx(0.0, abs=1e-9)
+    assert r["Skate"] == pytest.approx(1.0)    # gt static: every foot frame is a contact, 1 cm slides
+    gt[..., 1] = 0.02 * t[:, None]             # gt feet now move 2 cm/frame: no contacts at all
+    assert np.isnan(M.compute(pred, gt)["Skate"])
+
+
+def test_jitter_of_a_cubic():
+    t = np.arange(5, dtype=float)
+    pred = np.zeros((5, 22, 3))
+    pred[:, 3, 2] = 0.001 * t ** 3          # third difference of t^3 is 6 -> 0.006 m per frame^3
+    r = M.compute(pred, pred)
+    # 0.006 * 60^3 = 1296 m/s^3 = 12.96 (10^2 m/s^3) on one of 22 joints
+    assert r["Jitter"] == pytest.approx(12.96 / 22)
+    assert r["MPJVE"] == 0 and r["MPJPE"] == 0
+
+
+def test_ground_penetration_floating():
+    pred = np.full((2, 22, 3), 0.5)
+    pred[0, 10, 1] = -0.02                 # frame 0: 2 cm below the floor
+    pred[1, :, 1] = 0.04 + np.arange(22)   # frame 1: lowest joint 4 cm above
+    r = M.compute(pred, pred)
+    assert r["Penetration"] == pytest.approx(1.0)
+    assert r["Floating"] == pytest.approx(2.0)
+    assert r["Ground"] == pytest.approx(1.5)
+
+
+def test_masked_hand_error_and_diversity():
+    gt = np.zeros((4, 22, 3))
+    pred = gt.copy()
+    pred[:, 20, 0] = 0.02
+    pred[:, 21, 0] = 0.04
+    masks = np.array([[1, 1], [0, 1], [0, 1], [1, 0]])
+    r = M.compute(pred, gt, masks)
+    assert r["HPE_masked"] == pytest.approx((2 + 2 + 4) / 3)
+    assert np.isnan(M.compute(pred, gt, np.ones((4, 2)))["HPE_masked"])
+    s = np.zeros((3, 4, 22, 3))
+    s[1, :, :, 0] = 0.01
+    s[2, :, :, 0] = 0.03
+    s[2, :, 0, 0] = 5.0                    # the pelvis is upper body: ignored by Diversity
+    assert M.diversity(s) == pytest.approx(2.0)
+
+
+def test_accumulator_weights_terms_not_clips():
+    gt = np.zeros((2, 22, 3))
+    a = gt + 0.01
+    acc = M.MetricAccumulator()
+    acc.add(a[:1], gt[:1])
+    acc.add(np.zeros((3, 22, 3)), np.zeros((3, 22, 3)))
+    assert acc.result()["RPE"] == pytest.approx(np.sqrt(3) * 1.0 / 4)
