@@ -22,9 +22,11 @@ def heading_yaw(hmd_rot) -> np.ndarray:
 
 
 def frame_from_hmd(hmd_pos, hmd_rot):
-    """(origin O_t [..., 3], yaw [...], Y_t [..., 4]) of each frame."""
+    """(origin O_t [..., 3], yaw [...], Y_t [..., 4]) of each frame. Non-finite positions give the origin 0
+    and non-finite rotations yaw 0 (C# ``CanonicalFrame.FromHmd`` fallbacks)."""
     p = np.asarray(hmd_pos, dtype=np.float64)
-    yaw = heading_yaw(hmd_rot)
+    p = np.where(np.all(np.isfinite(p), axis=-1, keepdims=True), p, 0.0)
+    yaw = heading_yaw(R.normalize(hmd_rot))
     origin = p * np.array([1.0, 0.0, 1.0])
     return origin, yaw, R.yaw(yaw)
 

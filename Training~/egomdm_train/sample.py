@@ -39,6 +39,10 @@ CONTACT_SPEED_PER_FRAME = 0.01
 
 HMD, LEFT, RIGHT = 0, 1, 2
 
+# C# LimbIK constants: shortest reach (keeps cos(phi) defined) and the degenerate-direction length.
+MIN_REACH = 1e-4
+DEGENERATE_LENGTH = 1e-6
+
 
 @dataclass
 class LimbSettings:
@@ -47,6 +51,18 @@ class LimbSettings:
     min_bend_degrees: float = 0.0  # bend 0 = straight limb
     max_bend_degrees: float = 175.0
     max_reach: float = 0.9999      # fraction of lu + ll, keeps the limb off the straight singularity
+
+    def sanitized(self) -> "LimbSettings":
+        """C# ``LimbSettings.Sanitized``: non-finite fields take their default; weight in [0, 1], bends in
+        [0, 180] with the minimum lowered to the maximum, reach in [1e-3, 1]."""
+        d = LimbSettings()
+        fin = np.isfinite
+        w = min(max(self.target_weight, 0.0), 1.0) if fin(self.target_weight) else d.target_weight
+        hi = min(max(self.max_bend_degrees, 0.0), 180.0) if fin(self.max_bend_degrees) else d.max_bend_degrees
+        lo = min(max(self.min_bend_degrees, 0.0), 180.0) if fin(self.min_bend_degrees) else d.min_bend_degrees
+        lo = min(lo, hi)
+        reach = min(max(self.max_reach, 1e-3), 1.0) if fin(self.max_reach) else d.max_reach
+        return LimbSettings(w, lo, hi, reach)
 
 
 @dataclass
@@ -117,42 +133,55 @@ def encode(local_rot, root_pos, offsets, devices, contacts) -> np.ndarray:
 
 # ---- decoding --------------------------------------------------------------------------------------------
 
-def _reach_for_bend(lu, ll, bend_rad):
-    # law of cosines with the interior angle pi - bend
-    return np.sqrt(np.maximum(lu * lu + ll * ll + 2.0 * lu * ll * np.cos(bend_rad), 0.0))
+def _chord(lu, ll, bend_degrees):
+    # parent-child distance at a given bend (law of cosines with the interior angle pi - bend)
+    return float(np.sqrt(max(lu * lu + ll * ll + 2.0 * lu * ll * np.cos(np.radians(bend_degrees)), 0.0)))
+
+
+def reach_limits(lu: float, ll: float, settings: LimbSettings):
+    """``[max(|lu-ll|, 1e-4, chord(maxBend)), min((lu+ll) * maxReach, chord(minBend))]`` as C# ReachLimits."""
+    s = settings.sanitized()
+    lo = max(abs(lu - ll), MIN_REACH, _chord(lu, ll, s.max_bend_degrees))
+    hi = min((lu + ll) * s.max_reach, _chord(lu, ll, s.min_bend_degrees))
+    return lo, hi
 
 
 def _unit_or(v, fallback, eps):
     n = np.linalg.norm(v, axis=-1, keepdims=True)
-    ok = n >= eps
+    ok = np.isfinite(n) & (n >= eps)
     return np.where(ok, v / np.where(ok, n, 1.0), fallback), ok
 
 
 def solve_limb(p_a, g_parent, offsets, limb: int, mid_target, child_target, g_pole, settings: LimbSettings):
-    """Orbit refinement of one limb (model.md step 4), vectorised over frames: the mid joint on the circle of
-    reachable positions closest to the predicted ``mid_target``. Returns (mid', child') in world space;
-    ``decode`` turns them into swing/twist rotations (step 5). ``g_pole`` is the world pole direction used
-    when the predicted mid joint lies on the parent-child axis."""
+    """Orbit refinement of one limb (model.md step 4, C# ``LimbIK.RefinePositions``), vectorised over frames:
+    the mid joint on the circle of bone-length-preserving positions closest to the predicted ``mid_target``.
+    Returns (mid', child') in world space; ``decode`` turns them into swing/twist rotations (step 5).
+    ``g_pole`` is the world bend direction used when the predicted mid joint lies on the parent-child axis.
+    Non-finite targets are replaced by the straight rest limb (C# fallback); the reach's upper end wins
+    when the limits cross."""
     a, b, c = B.LIMBS[limb]
     lu = float(np.linalg.norm(offsets[b]))
     ll = float(np.linalg.norm(offsets[c]))
+    rest = R.rotate(g_parent, offsets[b] / lu)
+    p_a = np.asarray(p_a, dtype=np.float64)
+    child_target = np.asarray(child_target, dtype=np.float64)
+    mid_target = np.asarray(mid_target, dtype=np.float64)
+    bad = ~np.all(np.isfinite(child_target), axis=-1, keepdims=True)
+    child_target = np.where(bad, p_a + rest * (lu + ll), child_target)
+    bad = ~np.all(np.isfinite(mid_target), axis=-1, keepdims=True)
+    mid_target = np.where(bad, p_a + rest * lu, mid_target)
+    lo, hi = reach_limits(lu, ll, settings)
     d = child_target - p_a
     dist = np.linalg.norm(d, axis=-1)
-    lo = max(abs(lu - ll), 1e-4)
-    hi = (lu + ll) * settings.max_reach
-    r = np.clip(dist, lo, hi)
-    r_bend_min = _reach_for_bend(lu, ll, np.radians(settings.max_bend_degrees))
-    r_bend_max = _reach_for_bend(lu, ll, np.radians(settings.min_bend_degrees))
-    r = np.minimum(np.maximum(r, r_bend_min), r_bend_max)
-    rest_dir = R.rotate(g_parent, offsets[b] / lu)
-    u, _ = _unit_or(d, rest_dir, 1e-6)
-    cos_phi = np.clip((lu * lu + r * r - ll * ll) / (2.0 * lu * r), -1.0, 1.0)
-    sin_phi = np.sqrt(1.0 - cos_phi * cos_phi)
+    u, _ = _unit_or(d, rest, DEGENERATE_LENGTH)
+    r = np.maximum(np.minimum(np.maximum(dist, lo), hi), MIN_REACH)
+    cos_phi = np.clip((lu * lu + r * r - ll * ll) / (2.0 * lu * r), -1.0, 1.0) if lu > 0 else np.ones_like(r)
+    sin_phi = np.sqrt(np.maximum(1.0 - cos_phi * cos_phi, 0.0))
     w = mid_target - p_a
     perp = w - np.sum(w * u, axis=-1, keepdims=True) * u
     pole = g_pole - np.sum(g_pole * u, axis=-1, keepdims=True) * u
-    pole, _ = _unit_or(pole, R.any_perpendicular(u), 1e-6)
-    v, _ = _unit_or(perp, pole, 1e-6)
+    pole, _ = _unit_or(pole, R.any_perpendicular(u), DEGENERATE_LENGTH)
+    v, _ = _unit_or(perp, pole, DEGENERATE_LENGTH)
     mid = p_a + lu * (u * cos_phi[..., None] + v * sin_phi[..., None])
     child = p_a + r[..., None] * u
     return mid, child
@@ -165,7 +194,7 @@ def _twist_theta(x, j):
 
 def _swing_twist_rotation(g_parent, offset, target_vec, theta):
     l = R.rotate(R.conj(g_parent), target_vec)
-    return R.mul(R.from_to(offset, l), R.from_axis_angle(offset, theta))
+    return R.normalize(R.mul(R.from_to(offset, l), R.from_axis_angle(offset, theta)))
 
 
 def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[str, np.ndarray]:
@@ -201,8 +230,8 @@ def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[s
             side = LEFT if limb == B.LEFT_ARM else RIGHT
             s = 103 + 3 * (side - 1)
             ctrl_t = dpos[:, side] + R.rotate(drot[:, side], x[:, s:s + 3])
-            w = st.target_weight * (masks[:, side - 1] > 0.5)
-            child_t = child_t + w[:, None] * (ctrl_t - child_t)
+            w = st.sanitized().target_weight * (masks[:, side - 1] > 0.5)
+            child_t = np.where(w[:, None] > 0, child_t + w[:, None] * (ctrl_t - child_t), child_t)
             g_pole = R.rotate(glob[:, pa], np.array([0.0, 0.0, -1.0]))
         else:
             g_pole = R.rotate(glob[:, 0], np.array([0.0, 0.0, 1.0]))
