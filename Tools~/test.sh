@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Runs every test runner of the package and ends with one line "N passed, N failed" summed over all of them;
+# exits non-zero when a test failed or a runner could not run (build error, crash, no tests where tests exist).
+#   bash Tools~/test.sh              everything
+#   bash Tools~/test.sh --dotnet     only dotnet test          bash Tools~/test.sh --python   only pytest
+set -uo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+RESULTS="$ROOT/out/test-results"
+PYTHON="${PYTHON:-/usr/bin/python3}"
+[ -x "$PYTHON" ] || PYTHON="$(command -v python3)"
+
+run_dotnet=1; run_python=1
+case "${1:-}" in
+  --dotnet) run_python=0 ;;
+  --python) run_dotnet=0 ;;
+  "") ;;
+  *) echo "usage: bash Tools~/test.sh [--dotnet|--python]" >&2; exit 2 ;;
+esac
+
+passed=0; failed=0; runner_errors=0
+
+if [ "$run_dotnet" = 1 ]; then
+  echo "== dotnet test DotNet~/EgoMDM.slnx"
+  rm -rf "$RESULTS/dotnet"; mkdir -p "$RESULTS/dotnet"
+  if ! command -v dotnet >/dev/null; then
+    echo "error: dotnet not found; install the .NET SDK (8 or later)" >&2
+    runner_errors=$((runner_errors + 1))
+  else
+    dotnet test DotNet~/EgoMDM.slnx --nologo --logger "trx" --results-directory "$RESULTS/dotnet" \
+      2>&1 | tee "$RESULTS/dotnet/console.log"
+    rc=${PIPESTATUS[0]}
+    # dotnet test prints one summary line per test project ("Passed!  - Failed: 0, Passed: 47, Skipped: 2, ...").
+    read -r p f < <("$PYTHON" - "$RESULTS/dotnet/console.log" <<'PY'
+import re, sys
+p = f = 0
+for line in open(sys.argv[1], encoding="utf-8", errors="replace"):
+    m = re.search(r"(?:Passed|Failed)!\s+-\s+Failed:\s+(\d+),\s+Passed:\s+(\d+)", line)
+    if m:
+        f += int(m.group(1)); p += int(m.group(2))
+print(p, f)
+PY
+)
+    passed=$((passed + ${p:-0})); failed=$((failed + ${f:-0}))
+    echo "dotnet: ${p:-0} passed, ${f:-0} failed (exit $rc)"
+    if [ "$rc" -ne 0 ] && [ "${f:-0}" -eq 0 ]; then
+      echo "error: dotnet test exited $rc without a failing test (build error or crashed test host)" >&2
+      runner_errors=$((runner_errors + 1))
+    fi
+  fi
+fi
+
+if [ "$run_python" = 1 ] && [ -d "Training~/tests" ]; then
+  echo "== $PYTHON -m pytest -q Training~/tests"
+  rm -rf "$RESULTS/pytest"; mkdir -p "$RESULTS/pytest"
+  "$PYTHON" -m pytest -q Training~/tests --junitxml="$RESULTS/pytest/junit.xml"
+  rc=$?
+  read -r p f < <("$PYTHON" - "$RESULTS/pytest/junit.xml" <<'PY'
+import os, sys, xml.etree.ElementTree as ET
+p = f = 0
+if os.path.exists(sys.argv[1]):
+    for s in ET.parse(sys.argv[1]).getroot().iter("testsuite"):
+        t, fl, e, sk = (int(s.get(k, 0)) for k in ("tests", "failures", "errors", "skipped"))
+        p += t - fl - e - sk
+        f += fl + e
+print(p, f)
+PY
+)
+  passed=$((passed + ${p:-0})); failed=$((failed + ${f:-0}))
+  echo "pytest: ${p:-0} passed, ${f:-0} failed (exit $rc)"
+  if [ "$rc" -eq 5 ]; then
+    echo "error: Training~/tests exists but pytest collected no tests" >&2
+    runner_errors=$((runner_errors + 1))
+  elif [ "$rc" -ne 0 ] && [ "${f:-0}" -eq 0 ]; then
+    echo "error: pytest exited $rc without a failing test (collection or usage error)" >&2
+    runner_errors=$((runner_errors + 1))
+  fi
+fi
+
+[ "$runner_errors" -gt 0 ] && echo "$runner_errors runner error(s): see above" >&2
+echo "$passed passed, $failed failed"
+if [ "$failed" -gt 0 ] || [ "$runner_errors" -gt 0 ]; then exit 1; fi
+exit 0
