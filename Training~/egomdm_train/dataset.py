@@ -1,0 +1,256 @@
+"""The training cache: every mocap clip retargeted to our body, with synthetic devices, cond and x.
+
+    python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v1.npz [--variants 3]
+
+Arrays are concatenated over frames (all at 60 fps); ``clip_start``/``clip_len`` index them per clip entry
+(one entry per clip and body variant). ``cond`` is all-tracked and unmasked: masking is drawn at training
+time (``masking.py``). Splits: 0 train, 1 held-out (Bandai styles elderly and youthful, CMU martial: unseen
+styles), 2 random-val (about 5 % of the other clips, chosen per clip with a fixed seed: a sanity split from
+the training distribution). Only train clips get scaled body variants.
+"""
+from __future__ import annotations
+
+import argparse
+import glob
+import json
+import os
+import sys
+import time
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+from . import augment, body, devices, retarget, sample, signals
+from .bvh import load_bvh
+from .skeleton_map import SkeletonMap, load_skeleton_map
+
+FORMAT_VERSION = 1
+SPLIT_TRAIN, SPLIT_HELDOUT, SPLIT_RANDOM_VAL = 0, 1, 2
+RANDOM_VAL_FRACTION = 0.05
+HELDOUT_STYLES = {"bandai": ("elderly", "youthful"), "cmu": ("martial",)}
+DEFAULT_DATA_ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "data", "mocap"))
+DATASET_ROOTS = {"bandai": "bandai", "cmu": "cmu"}
+# A joint moving faster than this between two 60 Hz frames is a capture glitch (a marker swap), not motion:
+# 20 m/s is above a kick's foot speed. Clips are cut around such frames.
+GLITCH_SPEED = 20.0
+GLITCH_MARGIN = 5       # frames dropped either side of a glitch
+MIN_SEGMENT = 60        # shorter pieces are dropped
+
+
+@dataclass
+class ClipSource:
+    dataset: str   # skeleton map name
+    path: str
+    name: str      # e.g. dataset-2_walk_normal_001 or salsa/01
+    style: str     # Bandai style or CMU folder
+    action: str
+
+
+def discover(data_root: str = DEFAULT_DATA_ROOT) -> List[ClipSource]:
+    out = []
+    for path in sorted(glob.glob(os.path.join(data_root, "bandai", "data", "*.bvh"))):
+        stem = os.path.splitext(os.path.basename(path))[0]
+        parts = stem.split("_")  # dataset-2_<action>_<style>_<nnn>
+        action, style = (parts[1], parts[2]) if len(parts) >= 4 else ("unknown", "unknown")
+        out.append(ClipSource("bandai", path, stem, style, action))
+    for folder in ("salsa", "martial", "indian"):
+        for path in sorted(glob.glob(os.path.join(data_root, "cmu", "train_data_bvh", folder, "*.bvh"))):
+            stem = os.path.splitext(os.path.basename(path))[0]
+            out.append(ClipSource("cmu", path, f"{folder}/{stem}", folder, folder))
+    return out
+
+
+def assign_splits(clips: Sequence[ClipSource], seed: int = 0) -> np.ndarray:
+    splits = np.array([SPLIT_HELDOUT if c.style in HELDOUT_STYLES.get(c.dataset, ()) else SPLIT_TRAIN
+                       for c in clips], dtype=np.int8)
+    # A per-clip draw keyed on the name keeps the split of a clip stable when the clip list changes.
+    for i, c in enumerate(clips):
+        if splits[i] == SPLIT_TRAIN:
+            r = np.random.default_rng([seed, _name_key(c.dataset + "/" + c.name)]).random()
+            if r < RANDOM_VAL_FRACTION:
+                splits[i] = SPLIT_RANDOM_VAL
+    return splits
+
+
+def _name_key(name: str) -> int:
+    h = 1469598103934665603  # FNV-1a 64: stable across runs, unlike Python's salted hash()
+    for b in name.encode("utf-8"):
+        h = ((h ^ b) * 1099511628211) & ((1 << 64) - 1)
+    return h
+
+
+def clean_segments(motion: retarget.Motion) -> List[retarget.Motion]:
+    """The motion cut into glitch-free pieces (usually one: the whole motion)."""
+    pos = motion.joints()
+    speed = np.linalg.norm(np.diff(pos, axis=0), axis=-1).max(axis=1) * motion.fps
+    bad = np.zeros(motion.num_frames, dtype=bool)
+    for k in np.nonzero(~(speed < GLITCH_SPEED))[0]:
+        bad[max(k - GLITCH_MARGIN, 0):k + 2 + GLITCH_MARGIN] = True
+    if not bad.any():
+        return [motion]
+    out = []
+    good = np.concatenate([[False], ~bad, [False]])
+    edges = np.nonzero(np.diff(good.astype(np.int8)))[0]
+    for s, e in zip(edges[0::2], edges[1::2]):
+        if e - s >= MIN_SEGMENT:
+            q, r = motion.local_rot[s:e], motion.root[s:e]
+            out.append(retarget.Motion(motion.offsets, q, retarget.level_floor(motion.offsets, q, r), motion.fps))
+    return out
+
+
+def clip_arrays(motion: retarget.Motion) -> Dict[str, np.ndarray]:
+    """Per-frame arrays of one motion on its body."""
+    pos, glob_rot = motion.fk()
+    dev = devices.synthesize(pos, glob_rot, motion.offsets)
+    cond = signals.compute_cond(dev, body.body_features(motion.offsets))
+    contacts = sample.contacts_from_positions(pos)
+    x = sample.encode(motion.local_rot, motion.root, motion.offsets, dev, contacts)
+    return {
+        "cond": cond.astype(np.float32),
+        "x": x.astype(np.float32),
+        "joints": pos.astype(np.float32),
+        "local_rot": motion.local_rot.astype(np.float32),
+        "root": motion.root.astype(np.float32),
+        "devices": dev.astype(np.float32),
+    }
+
+
+_FRAME_KEYS = ("cond", "x", "joints", "local_rot", "root", "devices")
+
+
+def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
+          clips: Optional[Sequence[ClipSource]] = None, seed: int = 0, log=print) -> Dict[str, object]:
+    clips = list(discover(data_root) if clips is None else clips)
+    if not clips:
+        raise SystemExit(f"no BVH clips under {data_root}")
+    splits = assign_splits(clips, seed)
+    skeletons: Dict[str, SkeletonMap] = {}
+    references = {}
+    frames: Dict[str, List[np.ndarray]] = {k: [] for k in _FRAME_KEYS}
+    meta: Dict[str, list] = {k: [] for k in ("start", "len", "split", "body", "name", "dataset", "style",
+                                             "action", "variant", "height", "source_fps")}
+    total = 0
+    failed = []
+    t0 = time.time()
+    for i, c in enumerate(clips):
+        if c.dataset not in skeletons:
+            skel = load_skeleton_map(c.dataset)
+            skeletons[c.dataset] = skel
+            references[c.dataset] = load_bvh(os.path.join(data_root, DATASET_ROOTS[c.dataset], skel.reference_clip))
+        skel = skeletons[c.dataset]
+        try:
+            clip = load_bvh(c.path)
+            if skel.skip_frames and clip.num_frames > skel.skip_frames + 1:
+                clip.motion = clip.motion[skel.skip_frames:]
+            fps = skel.source_fps(clip, c.path)
+            base = retarget.retarget(clip, skel, references[c.dataset], fps)
+        except Exception as e:  # a broken file is skipped and reported, never the whole build
+            failed.append(f"{c.name}: {e}")
+            continue
+        segments = clean_segments(base)
+        if not segments:
+            failed.append(f"{c.name}: no glitch-free piece of {MIN_SEGMENT} frames")
+            continue
+        n_var = variants if splits[i] == SPLIT_TRAIN else 0
+        rng = np.random.default_rng([seed, _name_key(c.dataset + "/" + c.name), 1])
+        for si, v in ((si, v) for si in range(len(segments)) for v in range(n_var + 1)):
+            seg = segments[si]
+            m = seg if v == 0 else augment.augment(seg, rng)
+            arr = clip_arrays(m)
+            for k in _FRAME_KEYS:
+                frames[k].append(arr[k])
+            n = m.num_frames
+            meta["start"].append(total)
+            meta["len"].append(n)
+            meta["split"].append(int(splits[i]))
+            meta["body"].append(m.offsets.astype(np.float32))
+            meta["name"].append(c.name if len(segments) == 1 else f"{c.name}#{si}")
+            meta["dataset"].append(c.dataset)
+            meta["style"].append(c.style)
+            meta["action"].append(c.action)
+            meta["variant"].append(v)
+            meta["height"].append(body.height(m.offsets))
+            meta["source_fps"].append(fps)
+            total += n
+        if (i + 1) % 100 == 0 or i + 1 == len(clips):
+            el = time.time() - t0
+            eta = el / (i + 1) * (len(clips) - i - 1)
+            log(f"[dataset] {i + 1}/{len(clips)} clips, {total} frames, {el:.0f} s, ETA {eta:.0f} s", flush=True)
+
+    arrays = {k: np.concatenate(v, axis=0) for k, v in frames.items()}
+    split_arr = np.array(meta["split"], dtype=np.int8)
+    len_arr = np.array(meta["len"], dtype=np.int64)
+    stats = {}
+    for s, label in ((SPLIT_TRAIN, "train"), (SPLIT_HELDOUT, "heldout"), (SPLIT_RANDOM_VAL, "random-val")):
+        sel = split_arr == s
+        orig = sel & (np.array(meta["variant"]) == 0)
+        stats[label] = {"entries": int(sel.sum()), "frames": int(len_arr[sel].sum()),
+                        "minutes": float(len_arr[sel].sum() / 60.0 / 60.0),
+                        "original_minutes": float(len_arr[orig].sum() / 60.0 / 60.0)}
+    info = {
+        "format": "egomdm-dataset", "version": FORMAT_VERSION, "fps": retarget.TARGET_FPS, "variants": variants,
+        "seed": seed, "frames": total, "clips": len(clips), "failed": failed, "splits": stats,
+        "split_codes": {"train": 0, "heldout": 1, "random-val": 2},
+        "heldout_styles": {k: list(v) for k, v in HELDOUT_STYLES.items()},
+        "devices": {"eye_offset": devices.EYE_OFFSET.tolist(), "grip_offsets": [g.tolist() for g in devices.GRIP_OFFSETS],
+                    "nominal_height": devices.NOMINAL_HEIGHT, "noise": 0.0},
+        "sources": {name: {"dataset": s.dataset, "licence": s.licence, "reference": [s.reference_clip, s.reference_frame]}
+                    for name, s in skeletons.items()},
+        "build_seconds": time.time() - t0,
+    }
+    arrays.update({
+        "clip_start": np.array(meta["start"], dtype=np.int64),
+        "clip_len": len_arr,
+        "clip_split": split_arr,
+        "clip_body": np.stack(meta["body"]).astype(np.float32),
+        "clip_name": np.array(meta["name"]),
+        "clip_dataset": np.array(meta["dataset"]),
+        "clip_style": np.array(meta["style"]),
+        "clip_action": np.array(meta["action"]),
+        "clip_variant": np.array(meta["variant"], dtype=np.int32),
+        "clip_height": np.array(meta["height"], dtype=np.float32),
+        "clip_source_fps": np.array(meta["source_fps"], dtype=np.float32),
+        "meta_json": np.array(json.dumps(info)),
+    })
+    os.makedirs(os.path.dirname(os.path.abspath(out)) or ".", exist_ok=True)
+    tmp = out + ".tmp.npz"  # numpy appends .npz to names without it
+    np.savez(tmp, **arrays)
+    os.replace(tmp, out)
+    log(f"[dataset] wrote {out}: {total} frames, {len(meta['len'])} entries from {len(clips)} clips, "
+        f"{info['build_seconds']:.0f} s", flush=True)
+    for label, s in stats.items():
+        log(f"[dataset]   {label}: {s['entries']} entries, {s['frames']} frames, {s['minutes']:.1f} min "
+            f"({s['original_minutes']:.1f} min original bodies)", flush=True)
+    if failed:
+        log(f"[dataset] {len(failed)} clips failed: {failed[:5]}", flush=True)
+    return info
+
+
+def load(path: str) -> Dict[str, np.ndarray]:
+    """All arrays of a cache (no pickle needed) plus ``meta`` (the parsed metadata)."""
+    with np.load(path, allow_pickle=False) as z:
+        d = {k: z[k] for k in z.files}
+    d["meta"] = json.loads(str(d.pop("meta_json")))
+    return d
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="egomdm_train.dataset")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    b = sub.add_parser("build", help="retarget all clips and write the cache")
+    b.add_argument("--out", default=os.path.join("Training~", "cache", "dataset-v1.npz"))
+    b.add_argument("--variants", type=int, default=3, help="scaled bodies per train clip besides the original")
+    b.add_argument("--data-root", default=DEFAULT_DATA_ROOT)
+    b.add_argument("--seed", type=int, default=0)
+    b.add_argument("--limit", type=int, default=0, help="only the first N clips (smoke tests)")
+    args = ap.parse_args(argv)
+    clips = discover(args.data_root)
+    if args.limit > 0:
+        clips = clips[:args.limit]
+    build(args.out, variants=args.variants, data_root=args.data_root, clips=clips, seed=args.seed)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
