@@ -24,22 +24,39 @@ RIGHT_LINVEL = slice(42, 45)
 MASK_LEFT, MASK_RIGHT = 45, 46
 
 
-def mask_window(rng: Pcg32, n: int):
-    """(left [n], right [n]) for one window, drawing from ``rng`` in the contract's order."""
-    left = np.ones(n, dtype=np.float32)
-    right = np.ones(n, dtype=np.float32)
+MODE_NONE, MODE_BOTH, MODE_SEGMENTS = 0, 1, 2
+
+
+def draw_window(rng: Pcg32, n: int):
+    """(mode, (left start, left length), (right start, right length)) of one window of ``n`` frames, drawn
+    from ``rng`` in the contract's order; segments are (0, 0) unless mode is MODE_SEGMENTS."""
     if n <= 0:
-        return left, right
+        return MODE_NONE, (0, 0), (0, 0)
     u = rng.next_double()
     if u < P_BOTH:
+        return MODE_BOTH, (0, 0), (0, 0)
+    if u < P_NONE_UPPER:
+        return MODE_NONE, (0, 0), (0, 0)
+    segs = []
+    for _ in range(2):
+        length = int(math.floor(MEAN_LEN + SD_LEN * rng.next_gaussian() + 0.5))
+        length = min(max(length, 1), n)
+        start = int(math.floor(rng.next_double() * (n - length + 1)))
+        segs.append((start, length))
+    return MODE_SEGMENTS, segs[0], segs[1]
+
+
+def mask_window(rng: Pcg32, n: int):
+    """(left [n], right [n]) float32 masks of one window."""
+    left = np.ones(max(n, 0), dtype=np.float32)
+    right = np.ones(max(n, 0), dtype=np.float32)
+    mode, (ls, ll), (rs, rl) = draw_window(rng, n)
+    if mode == MODE_BOTH:
         left[:] = 0.0
         right[:] = 0.0
-    elif u >= P_NONE_UPPER:
-        for m in (left, right):
-            length = int(math.floor(MEAN_LEN + SD_LEN * rng.next_gaussian() + 0.5))
-            length = min(max(length, 1), n)
-            start = int(math.floor(rng.next_double() * (n - length + 1)))
-            m[start:start + length] = 0.0
+    elif mode == MODE_SEGMENTS:
+        left[ls:ls + ll] = 0.0
+        right[rs:rs + rl] = 0.0
     return left, right
 
 

@@ -24,7 +24,7 @@ def angular_velocity(q_now: np.ndarray, q_prev: np.ndarray, dt: float = DT) -> n
 
 
 def compute_cond(devices: np.ndarray, body_features: np.ndarray, tracked: Optional[np.ndarray] = None,
-                 reset: Optional[np.ndarray] = None, dt: float = DT) -> np.ndarray:
+                 reset: Optional[np.ndarray] = None, dt: float = DT, dtype=np.float32) -> np.ndarray:
     """cond [F,69] float32 from device poses [F,3,7] (pos, quat xyzw), the 22 body floats and
     optional ``tracked`` [F,3] (position valid; default all) and ``reset`` [F] (velocities restart; frame 0
     always does). An untracked controller gets a zero position component and m = 0."""
@@ -65,4 +65,4 @@ def compute_cond(devices: np.ndarray, body_features: np.ndarray, tracked: Option
     out[:, 45] = tr[:, 1]
     out[:, 46] = tr[:, 2]
     out[:, 47:69] = np.asarray(body_features, dtype=np.float64).reshape(22)
-    return out.astype(np.float32)
+    return out.astype(dtype)
