@@ -200,16 +200,26 @@ def _swing_twist_rotation(g_parent, offset, target_vec, theta):
 def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[str, np.ndarray]:
     """x [n,125] (de-normalised), devices [n,3,7] world poses, masks [n,2] (1 = controller tracked),
     offsets [22,3] -> dict(positions [n,22,3], local_rot [n,22,4], global_rot [n,22,4], contacts [n,4],
-    root_pos [n,3]). Non-finite x entries are treated as 0 (documented fallback: the decoded pose stays
-    finite; rot6d blocks of zeros decode to identity)."""
+    root_pos [n,3]). The canonical frame is the HMD's (signals.md); see ``decode_in_frame``."""
+    dpos, drot = _as_devices(devices)
+    origin, yaw, _ = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
+    return decode_in_frame(x, origin, yaw, dpos[:, 1:3], drot[:, 1:3], masks, offsets, ik_settings)
+
+
+def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_settings: IkSettings = None):
+    """The C# ``PoseDecoder.Decode`` signature: canonical frames (origin [n,3], yaw [n]), controller poses
+    ctrl_pos [n,2,3], ctrl_rot [n,2,4] (left, right), masks [n,2]. Non-finite x entries are treated as 0
+    (documented fallback: the pose stays finite; zero rot6d blocks decode to identity)."""
     if ik_settings is None:
         ik_settings = IkSettings()
     x = np.nan_to_num(np.asarray(x, dtype=np.float64), nan=0.0, posinf=0.0, neginf=0.0)
     offsets = np.asarray(offsets, dtype=np.float64)
     n = x.shape[0]
-    dpos, drot = _as_devices(devices)
+    origin = np.asarray(origin, dtype=np.float64).reshape(n, 3)
+    yq = R.yaw(np.asarray(yaw, dtype=np.float64).reshape(n))
+    cpos = np.asarray(ctrl_pos, dtype=np.float64).reshape(n, 2, 3)
+    crot = R.normalize(np.asarray(ctrl_rot, dtype=np.float64).reshape(n, 2, 4))
     masks = np.asarray(masks, dtype=np.float64).reshape(n, 2)
-    origin, _, yq = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
 
     local = R.identity((n, B.NUM_JOINTS))
     for j in _ROT6D_JOINTS:
@@ -227,10 +237,10 @@ def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[s
         mid_t = p0 + R.rotate(yq, x[:, _REL_START[b]:_REL_START[b] + 3])
         child_t = p0 + R.rotate(yq, x[:, _REL_START[c]:_REL_START[c] + 3])
         if limb in (B.LEFT_ARM, B.RIGHT_ARM):
-            side = LEFT if limb == B.LEFT_ARM else RIGHT
-            s = 103 + 3 * (side - 1)
-            ctrl_t = dpos[:, side] + R.rotate(drot[:, side], x[:, s:s + 3])
-            w = st.sanitized().target_weight * (masks[:, side - 1] > 0.5)
+            k = 0 if limb == B.LEFT_ARM else 1
+            s = 103 + 3 * k
+            ctrl_t = cpos[:, k] + R.rotate(crot[:, k], x[:, s:s + 3])
+            w = st.sanitized().target_weight * (masks[:, k] > 0.5)
             child_t = np.where(w[:, None] > 0, child_t + w[:, None] * (ctrl_t - child_t), child_t)
             g_pole = R.rotate(glob[:, pa], np.array([0.0, 0.0, -1.0]))
         else:

@@ -162,3 +162,25 @@ def test_contacts_from_positions_fixture():
     j[:, 10, 0] = [0, 0.02, 0.04, 0.06]
     c = S.contacts_from_positions(j)
     assert c.tolist() == [[1, 1, 0, 1], [1, 1, 0, 1], [1, 0, 0, 1], [1, 0, 0, 1]]
+
+
+def test_golden_decode_file_is_reproducible_and_sane(tmp_path):
+    import os
+    from egomdm_train import golden_decode as G
+    from egomdm_train.golden_format import GOLDEN_DIR, read_golden
+    G.write(str(tmp_path))
+    fresh = read_golden(os.path.join(str(tmp_path), G.NAME))
+    committed = read_golden(os.path.join(GOLDEN_DIR, G.NAME))
+    assert fresh.keys() == committed.keys()
+    for k in fresh:
+        assert np.array_equal(fresh[k], committed[k]), k
+    o = fresh["body_offsets"].reshape(22, 3)
+    for i in range(int(fresh["cases"][0])):
+        p = fresh[f"positions_{i}"].reshape(22, 3)
+        assert np.all(np.isfinite(p))
+        for j in range(1, 22):
+            assert abs(np.linalg.norm(p[j] - p[B.PARENTS[j]]) - np.linalg.norm(o[j])) < 1e-9
+    # case 2: the right arm is stretched to the reach cap towards the far controller
+    p = fresh["positions_2"].reshape(22, 3)
+    lu, ll = np.linalg.norm(o[19]), np.linalg.norm(o[21])
+    assert abs(np.linalg.norm(p[21] - p[17]) - (lu + ll) * 0.9999) < 1e-9
