@@ -23,7 +23,7 @@ namespace EgoMDM.Core
         {
             this.origin = new Vec3(origin.x, 0f, origin.z);
             this.yaw = yaw;
-            rotation = new Quat(0f, MathF.Sin(0.5f * yaw), 0f, MathF.Cos(0.5f * yaw));
+            rotation = Quat.YawRotation(yaw);
         }
 
         /// <summary>
