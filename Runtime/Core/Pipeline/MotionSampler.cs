@@ -1,0 +1,130 @@
+using System;
+
+namespace EgoMDM.Core
+{
+    /// <summary>
+    /// The model half of a tick: condition -> recurrent step -> K DDIM steps (or one regression call) -> the
+    /// de-normalised 125-float sample. Owns the recurrent state and the noise stream, so a sequence of ticks
+    /// reproduces the trainer's predict_sequence exactly (noise from one continuing <see cref="Pcg32"/>,
+    /// frame after frame). Every buffer is allocated once here; <see cref="Step"/> allocates nothing.
+    /// </summary>
+    public sealed class MotionSampler
+    {
+        readonly IRecurrentEncoder _encoder;
+        readonly IDenoiser _denoiser;
+        readonly MotionModelInfo _info;
+        readonly DiffusionSchedule _schedule;
+        readonly float[] _state, _nextState, _context, _noise, _normalised;
+        readonly ulong _seed;
+        Pcg32 _rng;
+        int _steps;
+
+        /// <summary>Ticks of the three model stages of the last <see cref="Step"/> (Stopwatch ticks), for profiling.</summary>
+        public long LastEncoderTicks, LastDenoiserTicks;
+
+        public int SampleSize => _denoiser.SampleSize;
+        public int ConditionSize => _encoder.InputSize;
+        public MotionModelInfo Info => _info;
+
+        /// <summary>DDIM steps K per tick (clamped to 1..T); ignored by regression models.</summary>
+        public int SamplingSteps
+        {
+            get => _steps;
+            set => _steps = DdimTimesteps.ClampSteps(value, _schedule.Steps);
+        }
+
+        /// <summary>The recurrent state after the last step (zeros after a reset).</summary>
+        public ReadOnlySpan<float> State => _state;
+        /// <summary>The normalised x0 of the last step, as the denoiser produced it.</summary>
+        public ReadOnlySpan<float> LastNormalisedSample => _normalised;
+
+        /// <summary>
+        /// Refuses (ArgumentException, at construction only) networks whose sizes do not fit together or do not
+        /// match the contract's 69 condition and 125 sample floats, and normalisation tables of the wrong length.
+        /// </summary>
+        public MotionSampler(IRecurrentEncoder encoder, IDenoiser denoiser, MotionModelInfo info, int samplingSteps, ulong noiseSeed)
+        {
+            if (encoder == null) throw new ArgumentNullException(nameof(encoder));
+            if (denoiser == null) throw new ArgumentNullException(nameof(denoiser));
+            if (info == null) throw new ArgumentNullException(nameof(info));
+            if (encoder.InputSize != ConditionLayout.Size)
+                throw new ArgumentException($"encoder takes {encoder.InputSize} condition floats, the signals give {ConditionLayout.Size}");
+            if (denoiser.SampleSize != SampleLayoutSize)
+                throw new ArgumentException($"denoiser produces {denoiser.SampleSize} sample floats, the decoder reads {SampleLayoutSize}");
+            if (denoiser.ConditionSize != encoder.ContextSize)
+                throw new ArgumentException($"denoiser expects a context of {denoiser.ConditionSize} floats, the encoder gives {encoder.ContextSize}");
+            if (encoder.StateSize <= 0)
+                throw new ArgumentException("encoder state size must be positive");
+            if (info.SampleMean == null || info.SampleStd == null || info.SampleMean.Length != SampleLayoutSize || info.SampleStd.Length != SampleLayoutSize)
+                throw new ArgumentException($"sample mean and std need {SampleLayoutSize} values each");
+            _encoder = encoder;
+            _denoiser = denoiser;
+            _info = info;
+            _schedule = DiffusionSchedule.Cosine(info.TrainingSteps > 0 ? info.TrainingSteps : DiffusionSchedule.DefaultSteps);
+            _state = new float[encoder.StateSize];
+            _nextState = new float[encoder.StateSize];
+            _context = new float[encoder.ContextSize];
+            _noise = new float[SampleLayoutSize];
+            _normalised = new float[SampleLayoutSize];
+            _seed = noiseSeed;
+            _rng = new Pcg32(noiseSeed);
+            SamplingSteps = samplingSteps;
+        }
+
+        /// <summary>The 125 floats of model.md's sample layout.</summary>
+        public const int SampleLayoutSize = 125;
+
+        /// <summary>Recurrent state back to zeros (a teleport). The noise stream continues.</summary>
+        public void ResetState()
+        {
+            Array.Clear(_state, 0, _state.Length);
+        }
+
+        /// <summary>Recurrent state to zeros and the noise stream back to its seed (a new session).</summary>
+        public void Restart()
+        {
+            ResetState();
+            _rng = new Pcg32(_seed);
+        }
+
+        /// <summary>
+        /// One tick: advances the recurrent state with <paramref name="condition"/> (69 floats) and writes the
+        /// de-normalised sample (125 floats) to <paramref name="sample"/>. A non-finite network output is replaced
+        /// by the normalisation mean (the average pose), and a non-finite state is reset, so the pipeline never
+        /// carries NaN forward.
+        /// </summary>
+        public void Step(ReadOnlySpan<float> condition, Span<float> sample)
+        {
+            long t0 = System.Diagnostics.Stopwatch.GetTimestamp();
+            _encoder.Step(condition, _state, _nextState, _context);
+            bool stateFinite = AllFinite(_nextState) && AllFinite(_context);
+            if (stateFinite) _nextState.AsSpan().CopyTo(_state);
+            else { Array.Clear(_state, 0, _state.Length); Array.Clear(_context, 0, _context.Length); }
+            long t1 = System.Diagnostics.Stopwatch.GetTimestamp();
+
+            // The noise is drawn for every tick, also for regression models, so that switching modes or K does
+            // not shift the stream relative to the trainer's frame index.
+            DdimSampler.FillNoise(ref _rng, _noise);
+            if (_info.Mode == MotionModelMode.Regression)
+                DdimSampler.Regress(_denoiser, _context, _noise, _normalised);
+            else
+                DdimSampler.Sample(_denoiser, _schedule, _steps, _context, _noise, _normalised);
+            long t2 = System.Diagnostics.Stopwatch.GetTimestamp();
+            LastEncoderTicks = t1 - t0;
+            LastDenoiserTicks = t2 - t1;
+
+            float[] mean = _info.SampleMean, std = _info.SampleStd;
+            for (int i = 0; i < SampleLayoutSize; i++)
+            {
+                float v = _normalised[i];
+                sample[i] = float.IsFinite(v) ? v * std[i] + mean[i] : mean[i];
+            }
+        }
+
+        static bool AllFinite(float[] a)
+        {
+            for (int i = 0; i < a.Length; i++) if (!float.IsFinite(a[i])) return false;
+            return true;
+        }
+    }
+}
