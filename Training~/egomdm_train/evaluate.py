@@ -1,0 +1,157 @@
+"""Evaluates trained models on a dataset cache split: predicts x0 per clip, decodes it with the clip's body
+and the analytical IK, and reports the seed's metrics (metrics.py) as a Markdown table.
+
+    python3 -m egomdm_train.evaluate --model DIR --data Training~/cache/dataset-v1.npz --split heldout \
+        --steps 2 5 10 50 100 --masking none|seed [--baseline DIR] [--max-clips N] [--json out.json]
+
+``--masking seed`` masks the controllers' positions with the contract's synthetic generator (one Pcg32 per
+clip, seeded ``--seed + clip index``, windows of 120) and also reports the hand error inside masked segments.
+Diffusion noise uses the same per-clip seed. A regression model gives one row whatever ``--steps`` says.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from typing import Callable, Dict, List, Optional, Sequence
+
+import numpy as np
+
+from . import metrics as M
+from . import sample as S
+
+SPLITS = {"train": 0, "heldout": 1, "random-val": 2}
+COLUMNS = ("MPJPE", "UPE", "LPE", "HPE", "RPE", "MPJVE", "Jitter", "Skate", "Ground", "HPE_masked", "Diversity")
+
+PredictFn = Callable[[object, np.ndarray, int, int], np.ndarray]
+
+
+def clip_indices(data: Dict[str, np.ndarray], split: str, max_clips: Optional[int] = None) -> List[int]:
+    idx = [int(i) for i in np.nonzero(np.asarray(data["clip_split"]) == SPLITS[split])[0]]
+    return idx[:max_clips] if max_clips else idx
+
+
+def clip_mask(n: int, masking: str, seed: int) -> np.ndarray:
+    """[n,2] float32 masks (1 = tracked) of one clip."""
+    if masking == "none":
+        return np.ones((n, 2), dtype=np.float32)
+    from .masking import mask_sequence
+    from .rng import Pcg32
+    left, right = mask_sequence(Pcg32(seed), n)
+    return np.stack([left, right], axis=-1).astype(np.float32)
+
+
+def _is_regression(model) -> bool:
+    return getattr(model, "mode", "diffusion") == "regression"
+
+
+def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], steps: Sequence[int], masking: str,
+                   seed: int = 12345, predict: Optional[PredictFn] = None, diversity_samples: int = 0,
+                   ik_settings: Optional[S.IkSettings] = None, log=None) -> Dict[int, Dict[str, float]]:
+    """{K: metrics} over ``clips``; K = 0 for a regression model (one call, no steps)."""
+    if predict is None:
+        from .sampling import predict_sequence as predict
+    from .masking import apply_mask
+    steps = [0] if _is_regression(model) else [int(k) for k in steps]
+    acc = {k: M.MetricAccumulator() for k in steps}
+    t0 = time.time()
+    frames = 0
+    for ci, c in enumerate(clips):
+        s, n = int(data["clip_start"][c]), int(data["clip_len"][c])
+        cond = np.asarray(data["cond"][s:s + n], dtype=np.float32)
+        gt = np.asarray(data["joints"][s:s + n], dtype=np.float64)
+        dev = np.asarray(data["devices"][s:s + n], dtype=np.float64)
+        body = np.asarray(data["clip_body"][c], dtype=np.float64)
+        clip_seed = seed + c
+        mask = clip_mask(n, masking, clip_seed)
+        cond_m = apply_mask(cond, mask)
+        for k in steps:
+            x0 = predict(model, cond_m, k if k > 0 else None, clip_seed)
+            pred = S.decode(x0, dev, mask, body, ik_settings)["positions"]
+            acc[k].add(pred, gt, mask if masking != "none" else None)
+            if diversity_samples > 1 and k > 0:
+                samples = [pred] + [S.decode(predict(model, cond_m, k, clip_seed + 7919 * (i + 1)), dev, mask, body,
+                                             ik_settings)["positions"] for i in range(diversity_samples - 1)]
+                acc[k].add_diversity(np.stack(samples))
+        frames += n
+        if log is not None:
+            el = time.time() - t0
+            eta = el / (ci + 1) * (len(clips) - ci - 1)
+            log(f"[evaluate] clip {ci + 1}/{len(clips)} frames {frames} elapsed {el:.0f}s eta {eta:.0f}s")
+    return {k: a.result() for k, a in acc.items()}
+
+
+def _fmt(v) -> str:
+    return "-" if v is None or not np.isfinite(v) else f"{v:.2f}"
+
+
+def markdown_table(rows: Sequence[dict], masking: str) -> str:
+    cols = [c for c in COLUMNS if c != "HPE_masked" or masking != "none"]
+    head = "| Model | K | " + " | ".join(c if c != "HPE_masked" else "HPE (masked)" for c in cols) + " |"
+    sep = "|---|---|" + "---|" * len(cols)
+    lines = [head, sep]
+    for r in rows:
+        k = "reg" if r["steps"] == 0 else str(r["steps"])
+        lines.append(f"| {r['model']} | {k} | " + " | ".join(_fmt(r["metrics"].get(c)) for c in cols) + " |")
+    return "\n".join(lines)
+
+
+def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps: Sequence[int], masking: str,
+        max_clips: Optional[int] = None, seed: int = 12345, predict: Optional[PredictFn] = None,
+        diversity_samples: int = 0, log=None) -> dict:
+    """models: [(label, model)]. Returns the JSON-able report (rows, table, split, clips, frames)."""
+    clips = clip_indices(data, split, max_clips)
+    if not clips:
+        raise ValueError(f"split {split!r} has no clips in this cache")
+    rows = []
+    for label, model in models:
+        res = evaluate_model(model, data, clips, steps, masking, seed, predict, diversity_samples, log=log)
+        for k, m in res.items():
+            rows.append({"model": label, "steps": k, "metrics": {c: float(v) for c, v in m.items()}})
+    frames = int(sum(int(data["clip_len"][c]) for c in clips))
+    return {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
+            "rows": rows, "table": markdown_table(rows, masking)}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="egomdm_train.evaluate", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--model", required=True, help="model run folder or checkpoint (egomdm_train.sampling)")
+    ap.add_argument("--baseline", default=None, help="a second (e.g. regression) model to report beside it")
+    ap.add_argument("--data", required=True, help="dataset cache .npz")
+    ap.add_argument("--split", default="heldout", choices=sorted(SPLITS))
+    ap.add_argument("--steps", type=int, nargs="+", default=[5])
+    ap.add_argument("--masking", default="none", choices=("none", "seed"))
+    ap.add_argument("--max-clips", type=int, default=None)
+    ap.add_argument("--seed", type=int, default=12345)
+    ap.add_argument("--diversity", type=int, default=0, help="samples per input for Diversity (seed: 16); 0 = off")
+    ap.add_argument("--json", default=None)
+    a = ap.parse_args(argv)
+
+    import torch
+    torch.set_num_threads(1)
+    from .dataset import load
+    from .sampling import load_model
+
+    data = load(a.data)
+    models = [(os.path.basename(os.path.normpath(a.model)), load_model(a.model))]
+    if a.baseline:
+        models.append((os.path.basename(os.path.normpath(a.baseline)), load_model(a.baseline)))
+    for _, m in models:
+        if hasattr(m, "eval"):
+            m.eval()
+    report = run(models, data, a.split, a.steps, a.masking, a.max_clips, a.seed, diversity_samples=a.diversity,
+                 log=lambda s: print(s, file=sys.stderr, flush=True))
+    print(f"split {report['split']}, masking {report['masking']}, {report['clips']} clips, "
+          f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min)\n")
+    print(report["table"])
+    if a.json:
+        with open(a.json, "w", encoding="utf-8") as f:
+            json.dump(report, f, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,96 @@
+import numpy as np
+import pytest
+
+from egomdm_train import body as B
+from egomdm_train import evaluate as E
+from egomdm_train import rotations as R
+from egomdm_train import sample as S
+from egomdm_train import devices, signals
+
+
+def _clip(rng, n, scale):
+    o = B.default_offsets() * scale
+    t = np.arange(n)[:, None, None] / 60.0
+    w = rng.normal(scale=0.3, size=(1, 22, 3))
+    q = R.from_rotvec(0.3 * np.sin(2.0 * t + w) + 0.2 * w)
+    q[:, [10, 11]] = R.IDENTITY
+    q[:, [4, 5]] = R.from_axis_angle([1, 0, 0], -0.6)[None, None]   # knees and elbows bent, off the
+    q[:, 18] = R.from_axis_angle([0, 1, 0], -0.8)[None]               # straight-limb reach cap
+    q[:, 19] = R.from_axis_angle([0, 1, 0], 0.8)[None]
+    root = np.stack([0.3 * t[:, 0, 0], np.full(n, 0.93 * scale), 0.1 * np.sin(t[:, 0, 0])], axis=-1)
+    pos, glob = B.fk(o, root, q)
+    dev = devices.synthesize(pos, glob, o)
+    cond = signals.compute_cond(dev, B.body_features(o))
+    x = S.encode(q, root, o, dev, S.contacts_from_positions(pos))
+    return dict(cond=cond, x=x, joints=pos, devices=dev, body=o)
+
+
+@pytest.fixture(scope="module")
+def data():
+    rng = np.random.default_rng(0)
+    clips = [_clip(rng, n, s) for n, s in ((50, 1.0), (70, 0.9), (40, 1.1))]
+    d = {k: np.concatenate([c[k] for c in clips]).astype(np.float32) for k in ("cond", "x", "joints", "devices")}
+    d["clip_len"] = np.array([len(c["x"]) for c in clips])
+    d["clip_start"] = np.concatenate([[0], np.cumsum(d["clip_len"])[:-1]])
+    d["clip_split"] = np.array([1, 0, 1])
+    d["clip_body"] = np.stack([c["body"] for c in clips]).astype(np.float32)
+    return d
+
+
+class OracleModel:
+    """Returns the ground-truth x of the clip whose unmasked 'rest' block matches the condition."""
+    mode = "diffusion"
+
+    def __init__(self, data, noise=0.0):
+        self.table = {}
+        for s, n in zip(data["clip_start"], data["clip_len"]):
+            self.table[data["cond"][s:s + n, :33].tobytes()] = data["x"][s:s + n]
+        self.noise = noise
+        self.calls = []
+
+
+def oracle_predict(model, cond, steps, seed):
+    model.calls.append((len(cond), steps, seed))
+    x = model.table[np.asarray(cond[:, :33], dtype=np.float32).tobytes()].astype(np.float64)
+    if model.noise:
+        x = x + np.random.default_rng(seed + (steps or 0)).normal(scale=model.noise, size=x.shape)
+    return x
+
+
+def test_oracle_model_scores_zero_error(data):
+    model = OracleModel(data)
+    rep = E.run([("oracle", model)], data, "heldout", [2, 5], "none", predict=oracle_predict)
+    assert rep["clips"] == 2 and rep["frames"] == 90
+    assert [r["steps"] for r in rep["rows"]] == [2, 5]
+    for r in rep["rows"]:
+        m = r["metrics"]
+        assert m["MPJPE"] < 1e-3 and m["HPE"] < 1e-3 and m["MPJVE"] < 0.1  # float32 cache: ~1e-5 m
+    assert "| oracle | 5 |" in rep["table"]
+    assert sorted(c[1] for c in model.calls) == [2, 2, 5, 5]
+
+
+def test_masking_seed_reports_masked_hand_error_and_noisy_model_scores_worse(data):
+    model = OracleModel(data, noise=0.02)
+    rep = E.run([("noisy", model)], data, "heldout", [5], "seed", seed=3, predict=oracle_predict)
+    m = rep["rows"][0]["metrics"]
+    assert m["MPJPE"] > 0.5
+    assert "HPE (masked)" in rep["table"]
+    # the masks come from the contract's generator with the per-clip seed
+    mask = E.clip_mask(50, "seed", 3 + 0)
+    assert mask.shape == (50, 2) and set(np.unique(mask)) <= {0.0, 1.0}
+
+
+def test_regression_model_gives_one_row(data):
+    model = OracleModel(data)
+    model.mode = "regression"
+    rep = E.run([("reg", model)], data, "heldout", [2, 5, 10], "none", predict=oracle_predict)
+    assert [r["steps"] for r in rep["rows"]] == [0]
+    assert "| reg | reg |" in rep["table"]
+    assert all(c[1] is None for c in model.calls)
+
+
+def test_diversity_of_a_deterministic_model_is_zero(data):
+    model = OracleModel(data)
+    rep = E.run([("o", model)], data, "heldout", [5], "none", predict=oracle_predict, diversity_samples=3,
+                max_clips=1)
+    assert rep["rows"][0]["metrics"]["Diversity"] == pytest.approx(0.0, abs=1e-9)
