@@ -51,7 +51,8 @@ def ddim_sample(denoise: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], n
                 alphabar64: np.ndarray | None = None) -> torch.Tensor:
     """Deterministic DDIM from ``noise`` [..., D]; ``denoise(x, t)`` returns x0 with t shaped like x[..., :1].
 
-    The coefficients are taken from the float64 schedule and rounded once to float32, as the C# sampler does.
+    The update is computed in float64 and rounded to x's dtype, as the C# DdimSampler does, so the two agree
+    to float32 rounding.
     """
     ab = cosine_alphabar() if alphabar64 is None else alphabar64
     taus = ddim_taus(k)
@@ -64,6 +65,7 @@ def ddim_sample(denoise: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], n
         if i == 0:
             break
         a_now, a_prev = ab[tau], ab[taus[i - 1]]
-        eps = (x - math.sqrt(a_now) * x0) / math.sqrt(1.0 - a_now)
-        x = math.sqrt(a_prev) * x0 + math.sqrt(1.0 - a_prev) * eps
+        x64, x064 = x.double(), x0.double()
+        eps = (x64 - math.sqrt(a_now) * x064) / math.sqrt(1.0 - a_now)
+        x = (math.sqrt(a_prev) * x064 + math.sqrt(1.0 - a_prev) * eps).to(x.dtype)
     return x0

@@ -1,0 +1,453 @@
+"""Trainer: windows of clips, synthetic controller masking, x0-prediction diffusion (or plain regression).
+
+    python3 -m egomdm_train.train --config Training~/configs/default.json [--minutes 80] [--resume]
+
+Everything a run writes lives in Training~/runs/<name>/: last.pt (resumable), best.pt (best proxy on the
+random-val split), config.json, log.jsonl (one line per evaluation).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Tuple
+
+import numpy as np
+import torch
+
+from .config import REPO_ROOT, TrainConfig, load_config, resolve_path, to_dict
+from .diffusion import T, Schedule, ddim_sample
+from .model import COND_DIM, MASK, X_DIM, EgoMDM, count_parameters, normalisation_stats, parameter_split
+from .masking import apply_mask, mask_sequence, mask_window
+from .rng import Pcg32
+
+SPLIT_TRAIN, SPLIT_HELDOUT, SPLIT_VAL = 0, 1, 2
+
+
+# ---- data --------------------------------------------------------------------------------------------
+@dataclass
+class MotionData:
+    cond: np.ndarray        # [N, 69] float32, unmasked
+    x: np.ndarray           # [N, 125] float32
+    clip_start: np.ndarray  # [M]
+    clip_len: np.ndarray    # [M]
+    clip_split: np.ndarray  # [M]
+
+    def clips(self, split: int) -> np.ndarray:
+        return np.nonzero(self.clip_split == split)[0]
+
+    def train_rows(self) -> np.ndarray:
+        idx = [np.arange(self.clip_start[c], self.clip_start[c] + self.clip_len[c]) for c in self.clips(SPLIT_TRAIN)]
+        return np.concatenate(idx) if idx else np.zeros(0, dtype=np.int64)
+
+
+def load_cache(path: str) -> MotionData:
+    with np.load(path, allow_pickle=False) as z:
+        data = MotionData(cond=np.ascontiguousarray(z["cond"], dtype=np.float32),
+                          x=np.ascontiguousarray(z["x"], dtype=np.float32),
+                          clip_start=z["clip_start"].astype(np.int64), clip_len=z["clip_len"].astype(np.int64),
+                          clip_split=z["clip_split"].astype(np.int64))
+    if data.cond.shape[1] != COND_DIM or data.x.shape[1] != X_DIM:
+        raise ValueError(f"{path}: cond/x widths {data.cond.shape[1]}/{data.x.shape[1]}, expected {COND_DIM}/{X_DIM}")
+    return data
+
+
+def synthetic_data(clips: int = 24, seed: int = 0, min_len: int = 60, max_len: int = 300) -> MotionData:
+    """Smooth random motion with the cache's layout; x depends on cond (and its history) so a model can learn it.
+
+    Used by the tests and by ``--synthetic`` smoke runs; it is not body motion.
+    """
+    rng = np.random.default_rng(seed)
+    lens = rng.integers(min_len, max_len + 1, size=clips)
+    starts = np.concatenate([[0], np.cumsum(lens)[:-1]])
+    n = int(lens.sum())
+    mix = rng.normal(size=(44, X_DIM)).astype(np.float32) * 0.3
+    conds, xs = [], []
+    for c in range(clips):
+        L = int(lens[c])
+        phase = rng.uniform(0, 2 * np.pi, size=44)
+        freq = rng.uniform(0.02, 0.15, size=44)
+        t = np.arange(L)[:, None]
+        sig = np.sin(freq * t + phase).astype(np.float32)
+        cond = np.zeros((L, COND_DIM), dtype=np.float32)
+        cond[:, :45] = np.concatenate([sig[:, :33], sig[:, 33:39], sig[:, 39:44], sig[:, 43:44]], axis=1)[:, :45]
+        cond[:, 45:47] = 1.0
+        cond[:, 47:] = rng.uniform(0.1, 1.8, size=22).astype(np.float32)
+        lagged = np.concatenate([sig[:1], sig[:-1]], axis=0)
+        x = np.tanh(0.5 * sig @ mix + 0.5 * lagged @ mix).astype(np.float32)
+        conds.append(cond)
+        xs.append(x)
+    split = np.zeros(clips, dtype=np.int64)
+    split[-max(2, clips // 6):] = SPLIT_HELDOUT
+    split[-max(2, clips // 6) - 2:-max(2, clips // 6)] = SPLIT_VAL
+    return MotionData(np.concatenate(conds), np.concatenate(xs), starts.astype(np.int64), lens.astype(np.int64), split)
+
+
+def epoch_windows(data: MotionData, window: int, seed: int, epoch: int) -> np.ndarray:
+    """[W, 2] (clip, start) for one epoch: about one window per `window` frames of each train clip, shuffled."""
+    rng = np.random.default_rng([seed, epoch, 0x5EED])
+    rows = []
+    for c in data.clips(SPLIT_TRAIN):
+        L = int(data.clip_len[c])
+        count = max(1, int(math.ceil(L / window)))
+        starts = rng.integers(0, max(L - window, 0) + 1, size=count)
+        rows.extend((int(c), int(s)) for s in starts)
+    out = np.asarray(rows, dtype=np.int64).reshape(-1, 2)
+    return out[rng.permutation(len(out))]
+
+
+def gather_batch(data: MotionData, wins: np.ndarray, window: int, burn_in: int, mask_seeds: List[int]):
+    """Arrays for a batch of windows: burn-in cond, window cond (masked), x, loss mask, burn-in validity."""
+    b = len(wins)
+    cond_w = np.zeros((b, window, COND_DIM), dtype=np.float32)
+    x_w = np.zeros((b, window, X_DIM), dtype=np.float32)
+    valid = np.zeros((b, window), dtype=np.float32)
+    cond_b = np.zeros((b, max(burn_in, 1), COND_DIM), dtype=np.float32)
+    has_burn = np.zeros(b, dtype=np.float32)
+    for i, (c, s) in enumerate(wins):
+        base, L = int(data.clip_start[c]), int(data.clip_len[c])
+        n = min(window, L - s)
+        rows = slice(base + s, base + s + n)
+        cond = data.cond[rows]
+        cond_w[i, :n] = apply_mask(cond, window_mask(mask_seeds[i], n))
+        x_w[i, :n] = data.x[rows]
+        valid[i, :n] = 1.0
+        if burn_in > 0 and s >= burn_in:
+            cond_b[i] = data.cond[base + s - burn_in: base + s]
+            has_burn[i] = 1.0
+    return cond_w, x_w, valid, cond_b, has_burn
+
+
+def window_mask(seed: int, n: int) -> np.ndarray:
+    """[n, 2] mask (1 tracked) of one window from a fresh Pcg32(seed)."""
+    left, right = mask_window(Pcg32(seed), n)
+    return np.stack([left, right], axis=1)
+
+
+def mask_seed_for(cfg: TrainConfig, epoch: int, window_index: int) -> int:
+    return (cfg.mask_seed * 1_000_003 + epoch * 10_000_019 + window_index) & 0xFFFFFFFFFFFFFFFF
+
+
+# ---- loss --------------------------------------------------------------------------------------------
+def block_weights(cfg: TrainConfig) -> torch.Tensor:
+    lw = cfg.loss
+    w = torch.zeros(X_DIM)
+    w[0:4] = lw.contact
+    w[4:13] = lw.root
+    w[13:55] = lw.torso_rot
+    w[55:79] = lw.limb_rot
+    w[79:103] = lw.positions
+    w[103:109] = lw.wrist_in_ctrl
+    w[109:125] = lw.twist
+    return w
+
+
+def weighted_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor, w: torch.Tensor,
+                  w_vel: float) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    wsum = w.sum()
+    per_frame = ((pred - target) ** 2 * w).sum(-1) / wsum
+    n = valid.sum().clamp_min(1.0)
+    main = (per_frame * valid).sum() / n
+    if w_vel > 0 and pred.shape[1] > 1:
+        dv = (pred[:, 1:] - pred[:, :-1]) - (target[:, 1:] - target[:, :-1])
+        v2 = valid[:, 1:] * valid[:, :-1]
+        vel = (((dv ** 2) * w).sum(-1) / wsum * v2).sum() / v2.sum().clamp_min(1.0)
+    else:
+        vel = torch.zeros((), device=pred.device)
+    return main + w_vel * vel, main, vel
+
+
+# ---- evaluation --------------------------------------------------------------------------------------
+def proxy_mpjpe_cm(pred_x: np.ndarray, gt_x: np.ndarray) -> float:
+    """Mean error (cm) of the pelvis and the 8 limb joints placed from x (canonical frame; F's evaluate does
+    the real decoded metrics)."""
+    def joints(x):
+        pelvis = x[:, 4:7]
+        rel = x[:, 79:103].reshape(-1, 8, 3)
+        return np.concatenate([pelvis[:, None], pelvis[:, None] + rel], axis=1)
+    return float(np.linalg.norm(joints(pred_x) - joints(gt_x), axis=-1).mean() * 100.0)
+
+
+@torch.no_grad()
+def evaluate_proxy(model: EgoMDM, data: MotionData, split: int, cfg: TrainConfig, masked: bool,
+                   device: torch.device) -> Optional[float]:
+    clips = data.clips(split)[: cfg.eval_clips]
+    if len(clips) == 0:
+        return None
+    model.eval()
+    lens = [min(int(data.clip_len[c]), cfg.eval_frames) for c in clips]
+    tmax = max(lens)
+    cond = np.zeros((len(clips), tmax, COND_DIM), dtype=np.float32)
+    gt = []
+    for i, c in enumerate(clips):
+        rows = slice(int(data.clip_start[c]), int(data.clip_start[c]) + lens[i])
+        cnd = data.cond[rows]
+        if masked:  # fixed masks per clip, so evaluations along a run are comparable
+            left, right = mask_sequence(Pcg32(1000 + int(c)), lens[i])
+            cnd = apply_mask(cnd, np.stack([left, right], axis=1))
+        cond[i, :lens[i]] = cnd
+        gt.append(data.x[rows])
+    ctx, _ = model.encode_sequence(torch.from_numpy(cond).to(device))
+    if model.mode == "regression":
+        xn = model.regress(ctx)
+    else:
+        gen = torch.Generator().manual_seed(7)
+        noise = torch.randn(ctx.shape[:-1] + (X_DIM,), generator=gen).to(device)
+        xn = ddim_sample(lambda xx, tt: model.denoise(xx, tt, ctx), noise, cfg.eval_steps)
+    pred = model.denormalise_x(xn).cpu().numpy()
+    pred = np.concatenate([pred[i, :lens[i]] for i in range(len(clips))])
+    return proxy_mpjpe_cm(pred, np.concatenate(gt))
+
+
+# ---- progress ----------------------------------------------------------------------------------------
+def _fmt_s(s: float) -> str:
+    s = max(0, int(s))
+    return f"{s // 3600}:{(s // 60) % 60:02d}:{s % 60:02d}"
+
+
+class Progress:
+    """One self-overwriting stderr line (no dependency); a newline when stderr is not a terminal."""
+
+    def __init__(self, every_s: float = 1.0):
+        self.every_s = every_s
+        self.last = 0.0
+        self.tty = sys.stderr.isatty()
+        if not self.tty:
+            self.every_s = max(every_s, 30.0)
+
+    def update(self, frac: float, text: str, force: bool = False) -> None:
+        now = time.time()
+        if not force and now - self.last < self.every_s:
+            return
+        self.last = now
+        width = 24
+        fill = int(round(min(max(frac, 0.0), 1.0) * width))
+        line = f"[{'#' * fill}{'.' * (width - fill)}] {frac * 100:5.1f}% {text}"
+        sys.stderr.write(("\r" + line + "\x1b[K") if self.tty else (line + "\n"))
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.tty:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+# ---- the loop ----------------------------------------------------------------------------------------
+def build_model(cfg: TrainConfig, data: MotionData) -> EgoMDM:
+    rows = data.train_rows()
+    if rows.size > 2_000_000:  # the statistics converge long before; keep memory and time bounded
+        rows = np.sort(np.random.default_rng(cfg.seed).choice(rows, 2_000_000, replace=False))
+    cm, cs, xm, xs = normalisation_stats(data.cond[rows], data.x[rows])
+    return EgoMDM(cfg.model, cm, cs, xm, xs)
+
+
+def lr_at(cfg: TrainConfig, step: int, progress: float) -> float:
+    if step < cfg.warmup_steps:
+        return cfg.lr * (step + 1) / cfg.warmup_steps
+    p = min(max(progress, 0.0), 1.0)
+    return cfg.lr_min + 0.5 * (cfg.lr - cfg.lr_min) * (1.0 + math.cos(math.pi * p))
+
+
+def save_checkpoint(path: str, state: Dict) -> None:
+    tmp = path + ".tmp"
+    torch.save(state, tmp)
+    os.replace(tmp, path)
+
+
+def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[float] = None, resume: bool = False,
+          device: str = "cpu", max_steps: Optional[int] = None, quiet: bool = False) -> Dict:
+    """Trains until the time budget, ``max_steps`` or ``cfg.total_steps``; returns a summary dict."""
+    torch.manual_seed(cfg.seed)
+    dev = torch.device(device)
+    os.makedirs(run_dir, exist_ok=True)
+    last_path, best_path = os.path.join(run_dir, "last.pt"), os.path.join(run_dir, "best.pt")
+    log_path = os.path.join(run_dir, "log.jsonl")
+    model = build_model(cfg, data)
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    step, epoch, cursor, elapsed_before, best = 0, 0, 0, 0.0, float("inf")
+    if resume and os.path.isfile(last_path):
+        ck = torch.load(last_path, map_location="cpu")
+        model.load_state_dict(ck["model"])
+        opt.load_state_dict(ck["optimizer"])
+        step, epoch, cursor = ck["step"], ck["epoch"], ck["cursor"]
+        elapsed_before, best = ck["elapsed_s"], ck.get("best", float("inf"))
+        torch.set_rng_state(ck["torch_rng"])
+        if not quiet:
+            print(f"resumed {last_path}: step {step}, epoch {epoch}, {elapsed_before / 60:.1f} min done", flush=True)
+    model.to(dev)
+    for s in opt.state.values():
+        for k, v in s.items():
+            if torch.is_tensor(v):
+                s[k] = v.to(dev)
+    with open(os.path.join(run_dir, "config.json"), "w", encoding="utf-8") as f:
+        json.dump(to_dict(cfg), f, indent=2)
+    enc_p, den_p = parameter_split(model)
+    if not quiet:
+        print(f"model {cfg.model.mode}: {count_parameters(model):,} parameters (encoder {enc_p:,}, denoiser {den_p:,}); "
+              f"train clips {len(data.clips(SPLIT_TRAIN))}, frames {data.train_rows().size:,}; device {dev}", flush=True)
+    schedule = Schedule(dev)
+    w = block_weights(cfg).to(dev)
+    budget_s = None if minutes is None else elapsed_before + minutes * 60.0
+    start = time.time()
+    last_ckpt = last_eval = start
+    progress = Progress()
+    wins = epoch_windows(data, cfg.window, cfg.seed, epoch)
+    frames_done, loss_ema, vel_ema = 0, None, None
+    history: List[Dict] = []
+
+    def elapsed() -> float:
+        return elapsed_before + time.time() - start
+
+    def frac() -> float:
+        parts = [step / cfg.total_steps]
+        if budget_s:
+            parts.append(elapsed() / budget_s)
+        if max_steps:
+            parts.append(step / max_steps)
+        return max(parts)
+
+    def state() -> Dict:
+        return {"config": to_dict(cfg), "model": {k: v.detach().cpu() for k, v in model.state_dict().items()},
+                "optimizer": opt.state_dict(), "step": step, "epoch": epoch, "cursor": cursor,
+                "elapsed_s": elapsed(), "best": best, "torch_rng": torch.get_rng_state(),
+                "format": "egomdm-train-checkpoint", "version": 1}
+
+    def run_eval() -> Dict:
+        nonlocal best
+        t0 = time.time()
+        rec = {"step": step, "epoch": epoch, "elapsed_min": round(elapsed() / 60, 2),
+               "loss": loss_ema, "loss_vel": vel_ema,
+               "val_cm": evaluate_proxy(model, data, SPLIT_VAL, cfg, False, dev),
+               "heldout_cm": evaluate_proxy(model, data, SPLIT_HELDOUT, cfg, False, dev),
+               "heldout_masked_cm": evaluate_proxy(model, data, SPLIT_HELDOUT, cfg, True, dev)}
+        model.train()
+        score = rec["val_cm"] if rec["val_cm"] is not None else rec["heldout_cm"]
+        if score is not None and score < best:
+            best = score
+            save_checkpoint(best_path, state())
+            rec["best"] = True
+        rec["eval_s"] = round(time.time() - t0, 1)
+        with open(log_path, "a", encoding="utf-8") as f:
+            f.write(json.dumps(rec) + "\n")
+        history.append(rec)
+        if not quiet:
+            progress.close()
+            print("eval " + " ".join(f"{k}={v:.3f}" if isinstance(v, float) else f"{k}={v}" for k, v in rec.items()),
+                  flush=True)
+        return rec
+
+    model.train()
+    while True:
+        if max_steps is not None and step >= max_steps:
+            break
+        if budget_s is not None and elapsed() >= budget_s:
+            break
+        if step >= cfg.total_steps:
+            break
+        if cursor >= len(wins):
+            epoch, cursor = epoch + 1, 0
+            wins = epoch_windows(data, cfg.window, cfg.seed, epoch)
+        batch = wins[cursor: cursor + cfg.batch]
+        seeds = [mask_seed_for(cfg, epoch, cursor + i) for i in range(len(batch))]
+        cursor += len(batch)
+        cond_w, x_w, valid, cond_b, has_burn = gather_batch(data, batch, cfg.window, cfg.burn_in, seeds)
+        cond_w, x_w = torch.from_numpy(cond_w).to(dev), torch.from_numpy(x_w).to(dev)
+        valid, has_burn = torch.from_numpy(valid).to(dev), torch.from_numpy(has_burn).to(dev)
+        h0 = None
+        if cfg.burn_in > 0 and bool(has_burn.any()):
+            with torch.no_grad():
+                _, hb = model.encode_sequence(torch.from_numpy(cond_b).to(dev))
+                h0 = hb * has_burn[:, None]
+        noise = None
+        if cfg.cond_noise > 0:
+            noise = torch.randn_like(cond_w) * cfg.cond_noise
+            noise[..., MASK.start:] = 0.0   # mask flags and body are exact
+        ctx, _ = model.encode_sequence(cond_w, h0, noise)
+        x0n = model.normalise_x(x_w)
+        if cfg.model.mode == "regression":
+            pred = model.regress(ctx)
+        else:
+            t = torch.randint(0, T, x0n.shape[:-1], device=dev)
+            x_t = schedule.q_sample(x0n, t, torch.randn_like(x0n))
+            pred = model.denoise(x_t, t.to(torch.float32).unsqueeze(-1), ctx)
+        loss, main, vel = weighted_loss(pred, x0n, valid, w, cfg.loss.velocity)
+        lr = lr_at(cfg, step, frac())
+        for g in opt.param_groups:
+            g["lr"] = lr
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        if cfg.grad_clip > 0:
+            torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
+        opt.step()
+        step += 1
+        frames_done += int(valid.sum().item())
+        lv = float(loss.item())
+        if not math.isfinite(lv):
+            raise FloatingPointError(f"loss became {lv} at step {step}; lower lr or check the data")
+        loss_ema = lv if loss_ema is None else 0.98 * loss_ema + 0.02 * lv
+        vel_ema = float(vel.item()) if vel_ema is None else 0.98 * vel_ema + 0.02 * float(vel.item())
+        now = time.time()
+        fps = frames_done / max(now - start, 1e-6)
+        f = frac()
+        eta = (now - start) * (1 - f) / max(f, 1e-9)
+        if not quiet:
+            progress.update(f, f"step {step} ep {epoch} loss {loss_ema:.4f} lr {lr:.2e} {fps:,.0f} frames/s "
+                               f"elapsed {_fmt_s(elapsed())} ETA {_fmt_s(eta)}")
+        if now - last_ckpt >= cfg.checkpoint_minutes * 60:
+            save_checkpoint(last_path, state())
+            last_ckpt = now
+        if now - last_eval >= cfg.eval_minutes * 60:
+            run_eval()
+            last_eval = time.time()
+    if not quiet:
+        progress.close()
+    final = run_eval() if step > 0 else None
+    save_checkpoint(last_path, state())
+    if not os.path.isfile(best_path):
+        save_checkpoint(best_path, state())
+    summary = {"run_dir": run_dir, "steps": step, "epochs": epoch, "elapsed_min": elapsed() / 60,
+               "frames_per_s": frames_done / max(time.time() - start, 1e-6), "loss": loss_ema,
+               "final_eval": final, "best_val_cm": best, "history": history}
+    if not quiet:
+        print(f"done: {step} steps, {summary['elapsed_min']:.1f} min, {summary['frames_per_s']:,.0f} frames/s; "
+              f"best proxy {best:.2f} cm; checkpoints in {run_dir}", flush=True)
+    return summary
+
+
+def main(argv: Optional[List[str]] = None) -> None:
+    p = argparse.ArgumentParser(description="Train the EgoMDM model (see Training~/README.md)")
+    p.add_argument("--config", default=None, help="JSON config (Training~/configs/*.json)")
+    p.add_argument("--name", default=None, help="run name (default: the config's name)")
+    p.add_argument("--runs", default="Training~/runs", help="folder of runs")
+    p.add_argument("--minutes", type=float, default=None, help="time budget; ends cleanly with checkpoints")
+    p.add_argument("--max-steps", type=int, default=None)
+    p.add_argument("--resume", action="store_true", help="continue from <run>/last.pt")
+    p.add_argument("--device", default="cpu", help="cpu or cuda")
+    p.add_argument("--threads", type=int, default=1, help="torch CPU threads (the machine is shared: 1)")
+    p.add_argument("--synthetic", action="store_true", help="train on synthetic arrays (smoke test, no cache)")
+    a = p.parse_args(argv)
+    torch.set_num_threads(a.threads)
+    cfg = load_config(resolve_path(a.config) if a.config else None)
+    if a.name:
+        cfg.name = a.name
+    if a.synthetic:
+        data = synthetic_data(seed=cfg.seed)
+    else:
+        cache = resolve_path(cfg.cache)
+        if not os.path.isfile(cache):
+            sys.exit(f"dataset cache {cache} not found: build it with "
+                     f"`python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v1.npz` (or use --synthetic)")
+        t0 = time.time()
+        data = load_cache(cache)
+        print(f"loaded {cache}: {data.cond.shape[0]:,} frames, {len(data.clip_len)} clips in {time.time() - t0:.0f} s",
+              flush=True)
+    run_dir = os.path.join(resolve_path(a.runs), cfg.name)
+    train(cfg, data, run_dir, minutes=a.minutes, resume=a.resume, device=a.device, max_steps=a.max_steps)
+
+
+if __name__ == "__main__":
+    main()
