@@ -94,3 +94,24 @@ def test_diversity_of_a_deterministic_model_is_zero(data):
     rep = E.run([("o", model)], data, "heldout", [5], "none", predict=oracle_predict, diversity_samples=3,
                 max_clips=1)
     assert rep["rows"][0]["metrics"]["Diversity"] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_cli_runs_a_real_untrained_checkpoint(data, tmp_path, capsys):
+    torch = pytest.importorskip("torch")
+    import json
+    from egomdm_train.config import TrainConfig, to_dict
+    from egomdm_train.model import EgoMDM
+    cfg = TrainConfig()
+    cfg.model.hidden, cfg.model.width, cfg.model.blocks = 16, 16, 1
+    torch.manual_seed(0)
+    ckpt = tmp_path / "tiny.pt"
+    torch.save({"config": to_dict(cfg), "model": EgoMDM(cfg.model).state_dict()}, str(ckpt))
+    cache = tmp_path / "cache.npz"
+    np.savez(str(cache), meta_json=np.array(json.dumps({"test": True})), **data)
+    out = tmp_path / "r.json"
+    assert E.main(["--model", str(ckpt), "--data", str(cache), "--steps", "1", "2", "--masking", "seed",
+                   "--max-clips", "1", "--json", str(out)]) == 0
+    rep = json.loads(out.read_text())
+    assert [r["steps"] for r in rep["rows"]] == [1, 2] and rep["clips"] == 1
+    assert np.isfinite(rep["rows"][0]["metrics"]["MPJPE"])
+    assert "| tiny.pt | 2 |" in capsys.readouterr().out
