@@ -102,14 +102,24 @@ class MetricAccumulator:
         self._sum: Dict[str, float] = {}
         self._cnt: Dict[str, int] = {}
         self._div = []
+        self.skipped_frames = 0
 
     def _put(self, key, s, c):
         self._sum[key] = self._sum.get(key, 0.0) + float(s)
         self._cnt[key] = self._cnt.get(key, 0) + int(c)
 
     def add(self, pred, gt, masks: Optional[np.ndarray] = None):
+        """One clip. A frame with a non-finite position is skipped and restarts the derivative chain (as the
+        C# ``MetricAccumulator``); ``skipped_frames`` counts them."""
         pred = np.asarray(pred, dtype=np.float64)
         gt = np.asarray(gt, dtype=np.float64)
+        ok = np.all(np.isfinite(pred), axis=(1, 2)) & np.all(np.isfinite(gt), axis=(1, 2))
+        if not ok.all():
+            self.skipped_frames += int((~ok).sum())
+            edges = np.flatnonzero(np.diff(np.concatenate([[0], ok.astype(np.int8), [0]])))
+            for s, e in zip(edges[0::2], edges[1::2]):
+                self.add(pred[s:e], gt[s:e], None if masks is None else np.asarray(masks)[s:e])
+            return
         for k, joints in GROUPS.items():
             self._put(k, *_pe_terms(pred, gt, list(joints)))
         self._put("MPJVE", *_mpjve_terms(pred, gt))

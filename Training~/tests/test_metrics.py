@@ -74,3 +74,17 @@ def test_accumulator_weights_terms_not_clips():
     acc.add(a[:1], gt[:1])
     acc.add(np.zeros((3, 22, 3)), np.zeros((3, 22, 3)))
     assert acc.result()["RPE"] == pytest.approx(np.sqrt(3) * 1.0 / 4)
+
+
+def test_non_finite_frames_are_skipped_and_restart_derivatives():
+    t = np.arange(7, dtype=float)
+    pred = np.zeros((7, 22, 3))
+    pred[..., 0] = 0.01 * t[:, None]
+    pred[3] = np.nan
+    acc = M.MetricAccumulator()
+    acc.add(pred, np.zeros_like(pred))
+    r = acc.result()
+    assert acc.skipped_frames == 1
+    # runs 0..2 and 4..6 each give 2 velocity steps of 60 cm/s; the NaN frame contributes nothing
+    assert r["MPJVE"] == pytest.approx(60.0)
+    assert r["MPJPE"] == pytest.approx(np.mean([0, 1, 2, 4, 5, 6]))
