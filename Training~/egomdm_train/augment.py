@@ -33,10 +33,11 @@ def scaled_offsets(offsets: np.ndarray, target_height: float, group_factors: dic
     out = np.array(offsets, dtype=np.float64)
     for name, joints in GROUPS.items():
         out[list(joints)] *= group_factors.get(name, 1.0)
-    h = body.height(out)
-    if not np.isfinite(h) or h <= 1e-6:
+    # height = rest span + a fixed margin, so the span alone scales
+    span = body.height(out) - body.HEIGHT_MARGIN
+    if not np.isfinite(span) or span <= 1e-6:
         return np.array(offsets, dtype=np.float64)
-    return out * (target_height / h)
+    return out * ((target_height - body.HEIGHT_MARGIN) / span)
 
 
 def random_body(offsets: np.ndarray, rng: np.random.Generator) -> np.ndarray:

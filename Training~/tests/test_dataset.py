@@ -1,0 +1,101 @@
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from egomdm_train import body, dataset, masking, sample, signals
+from egomdm_train.rng import Pcg32
+
+DATA = dataset.DEFAULT_DATA_ROOT
+WANTED = ("dataset-2_wave-left-hand_normal_001", "dataset-2_walk_youthful_001", "martial/07")
+
+
+@pytest.fixture(scope="module")
+def tiny_cache(tmp_path_factory):
+    if not os.path.isdir(DATA):
+        pytest.skip("mocap not unpacked")
+    clips = [c for c in dataset.discover(DATA) if c.name in WANTED]
+    assert len(clips) == 3
+    out = str(tmp_path_factory.mktemp("cache") / "tiny.npz")
+    info = dataset.build(out, variants=2, data_root=DATA, clips=clips, log=lambda *a, **k: None)
+    return out, info
+
+
+def test_arrays_shapes_and_index(tiny_cache):
+    out, info = tiny_cache
+    assert not os.path.exists(out + ".tmp.npz")
+    d = dataset.load(out)
+    n = d["cond"].shape[0]
+    assert d["x"].shape == (n, 125) and d["cond"].shape == (n, 69) and d["joints"].shape == (n, 22, 3)
+    assert d["local_rot"].shape == (n, 22, 4) and d["root"].shape == (n, 3) and d["devices"].shape == (n, 3, 7)
+    for k in ("cond", "x", "joints", "local_rot", "root", "devices"):
+        assert d[k].dtype == np.float32 and np.all(np.isfinite(d[k])), k
+    starts, lens = d["clip_start"], d["clip_len"]
+    assert starts[0] == 0 and np.all(starts[1:] == starts[:-1] + lens[:-1]) and starts[-1] + lens[-1] == n
+    m = len(starts)
+    for k in ("clip_split", "clip_name", "clip_dataset", "clip_style", "clip_variant"):
+        assert d[k].shape == (m,), k
+    assert d["clip_body"].shape == (m, 22, 3)
+    # train clip: original + 2 variants; held-out (youthful, martial): original only
+    names = list(d["clip_name"])
+    assert names.count("dataset-2_wave-left-hand_normal_001") == 3
+    assert names.count("dataset-2_walk_youthful_001") == 1
+    assert sum(1 for s in names if s.startswith("martial/07")) >= 1
+    split = dict(zip(names, d["clip_split"]))
+    assert split["dataset-2_walk_youthful_001"] == dataset.SPLIT_HELDOUT
+    assert split["dataset-2_wave-left-hand_normal_001"] in (dataset.SPLIT_TRAIN, dataset.SPLIT_RANDOM_VAL)
+    assert all(split[s] == dataset.SPLIT_HELDOUT for s in names if s.startswith("martial/"))
+    meta = d["meta"]
+    assert "CC BY-NC 4.0" in meta["sources"]["bandai"]["licence"] and "mocap.cs.cmu.edu" in meta["sources"]["cmu"]["licence"]
+    assert meta["fps"] == 60.0 and meta["frames"] == n
+
+
+def test_entries_are_consistent_with_the_modules(tiny_cache):
+    out, _ = tiny_cache
+    d = dataset.load(out)
+    for e in range(len(d["clip_start"])):
+        s, l = d["clip_start"][e], d["clip_len"][e]
+        offsets = d["clip_body"][e].astype(np.float64)
+        lr, root = d["local_rot"][s:s + l].astype(np.float64), d["root"][s:s + l].astype(np.float64)
+        pos, _ = body.fk(offsets, root, lr)
+        assert np.abs(pos - d["joints"][s:s + l]).max() < 1e-4
+        assert abs(pos[..., 1].min()) < 1e-4  # floor at 0
+        cond = signals.compute_cond(d["devices"][s:s + l], body.body_features(offsets))
+        np.testing.assert_allclose(cond, d["cond"][s:s + l], atol=2e-3)
+        np.testing.assert_allclose(d["cond"][s:s + l, 45:47], 1.0)
+        x = sample.encode(lr, root, offsets, d["devices"][s:s + l], sample.contacts_from_positions(pos))
+        np.testing.assert_allclose(x[:, 4:], d["x"][s:s + l, 4:], atol=2e-3)
+        assert abs(d["clip_height"][e] - body.height(offsets)) < 1e-4
+    heights = d["clip_height"][d["clip_variant"] > 0]
+    assert np.all((heights >= 1.05 - 1e-4) & (heights <= 1.95 + 1e-4))
+
+
+def test_masking_a_cached_clip():
+    cond = np.ones((200, 69), dtype=np.float32)
+    left, right = masking.mask_sequence(Pcg32(1), 200)
+    masked = masking.apply_mask(cond, np.stack([left, right], axis=1))
+    np.testing.assert_array_equal(masked[:, 45], left)
+    assert np.all(masked[left == 0, 33:39] == 0)
+
+
+def test_split_assignment_is_stable_and_about_five_percent():
+    clips = [dataset.ClipSource("bandai", "", f"dataset-2_walk_normal_{i:03d}", "normal", "walk") for i in range(2000)]
+    a = dataset.assign_splits(clips, seed=0)
+    b = dataset.assign_splits(clips[::-1], seed=0)[::-1]
+    np.testing.assert_array_equal(a, b)
+    frac = np.mean(a == dataset.SPLIT_RANDOM_VAL)
+    assert 0.035 < frac < 0.065
+
+
+def test_cli_smoke(tmp_path):
+    if not os.path.isdir(DATA):
+        pytest.skip("mocap not unpacked")
+    out = tmp_path / "cli.npz"
+    root = os.path.join(os.path.dirname(__file__), "..")
+    r = subprocess.run([sys.executable, "-m", "egomdm_train.dataset", "build", "--out", str(out), "--variants", "0",
+                        "--limit", "2"], cwd=root, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert "train" in r.stdout and out.exists()

@@ -1,0 +1,118 @@
+import os
+
+import numpy as np
+import pytest
+
+from egomdm_train import augment, body, bvh, retarget
+from egomdm_train import rotations as R
+from egomdm_train.skeleton_map import load_skeleton_map
+
+DATA = os.path.join(os.path.dirname(__file__), "..", "..", "data", "mocap")
+CASES = {
+    "bandai": ("bandai", "data/dataset-2_walk-turn-left_feminine_001.bvh"),
+    "cmu": ("cmu", "train_data_bvh/indian/13.bvh"),
+}
+have_data = pytest.mark.skipif(not os.path.isdir(DATA), reason="mocap not unpacked")
+
+
+def _load(name, frames=240):
+    folder, rel = CASES[name]
+    skel = load_skeleton_map(name)
+    ref = bvh.load_bvh(os.path.join(DATA, folder, skel.reference_clip))
+    clip = bvh.load_bvh(os.path.join(DATA, folder, rel))
+    clip.motion = clip.motion[skel.skip_frames:skel.skip_frames + frames]
+    return skel, ref, clip
+
+
+@have_data
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_fk_with_our_offsets_reproduces_bvh_positions(name):
+    skel, ref, clip = _load(name)
+    offsets, local, root, bvh_pos = retarget.retarget_frames(clip, skel, ref)
+    pos, _ = body.fk(offsets, root, local)
+    err = np.linalg.norm(pos - bvh_pos, axis=-1)
+    assert err.max() < 1e-3, f"max {err.max() * 1000:.3f} mm at joint {np.unravel_index(err.argmax(), err.shape)}"
+    # main children along the table's rest directions
+    for j in range(1, 22):
+        d = body.rest_direction_of_child(j)
+        if d is not None:
+            np.testing.assert_allclose(np.cross(offsets[j], d), 0.0, atol=1e-12)
+            assert offsets[j] @ d > 0.0
+
+
+@have_data
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_reference_pose_frames_face_forward(name):
+    skel, ref, _ = _load(name)
+    offsets, local, root, pos = retarget.retarget_frames(ref, skel, ref)
+    k = min(skel.reference_frame, ref.num_frames - 1)
+    _, glob = body.fk(offsets, root[k:k + 1], local[k:k + 1])
+    fwd = retarget.body_forward(pos[k])
+    for j in range(22):
+        if body.MAIN_CHILD[j] < 0 or j in (7, 8):
+            continue
+        # hint axis of our frame (+Z) along the body's forward, primary axis toward the main child
+        hint = R.rotate(glob[0, j], np.array([0.0, 0.0, 1.0]))
+        assert hint @ fwd > 0.999 or abs((pos[k, body.MAIN_CHILD[j]] - pos[k, j]) @ fwd) > 1e-3, j
+    # body frame: +X from the left hip toward the right hip, +Y up, +Z forward (Unity's axes)
+    assert pos[k, 2, 0] - pos[k, 1, 0] > 0 or fwd[2] < 0
+    assert pos[k, 15, 1] > pos[k, 0, 1] > pos[k, 10, 1]
+
+
+@have_data
+def test_bvh_is_mirrored_into_unity_axes():
+    skel, ref, clip = _load("bandai")
+    node_rot, node_pos = bvh.forward_kinematics(clip)
+    rot_u, pos_u = retarget.to_unity(node_rot, node_pos, skel.unit_scale)
+    np.testing.assert_allclose(pos_u[..., 0], -node_pos[..., 0] * 0.01)
+    q = R.from_matrix(node_rot[3, 5])
+    qu = R.from_matrix(rot_u[3, 5])
+    np.testing.assert_allclose(np.abs(R.dot(qu, q * np.array([1.0, -1.0, -1.0, 1.0]))), 1.0, atol=1e-12)
+
+
+@have_data
+def test_resample_to_60_fps_and_floor_at_zero():
+    skel, ref, clip = _load("bandai", frames=61)  # 30 fps, 2 s
+    m = retarget.retarget(clip, skel, ref, 30.0)
+    assert m.num_frames == 121 and m.fps == 60.0
+    pos = m.joints()
+    assert abs(pos[..., 1].min()) < 1e-9
+    # even frames are the source frames, odd ones lie between their neighbours
+    offsets, local, root, _ = retarget.retarget_frames(clip, skel, ref)
+    np.testing.assert_allclose(np.abs(R.dot(m.local_rot[::2], local)), 1.0, atol=1e-9)
+    shift = m.root[0] - root[0]
+    np.testing.assert_allclose(m.root[::2] - shift, root, atol=1e-9)
+    np.testing.assert_allclose(m.root[1::2] - shift, 0.5 * (root[:-1] + root[1:]), atol=1e-9)
+    # 120 fps down to 60: every other frame
+    q, p = retarget.resample(local[:9], root[:9], 120.0)
+    assert q.shape[0] == 5
+    np.testing.assert_allclose(p, root[:9:2], atol=1e-12)
+
+
+def test_augmentation_keeps_directions_and_scales_lengths():
+    rs = np.random.default_rng(0)
+    offsets = body.default_offsets()
+    local = R.from_rotvec(rs.normal(0, 0.3, (50, 22, 3)))
+    root = np.cumsum(rs.normal(0, 0.01, (50, 3)), axis=0) + [0.0, 0.9, 0.0]
+    m = retarget.Motion(offsets, local, retarget.level_floor(offsets, local, root), 60.0)
+    heights = []
+    for _ in range(20):
+        a = augment.augment(m, rs)
+        heights.append(body.height(a.offsets))
+        np.testing.assert_array_equal(a.local_rot, m.local_rot)
+        for j in range(1, 22):  # bone directions unchanged, lengths positive multiples
+            cos = a.offsets[j] @ offsets[j] / (np.linalg.norm(a.offsets[j]) * np.linalg.norm(offsets[j]))
+            assert cos > 1 - 1e-12
+        ratio = np.linalg.norm(a.offsets[1:], axis=-1) / np.linalg.norm(offsets[1:], axis=-1)
+        overall = (body.height(a.offsets) - body.HEIGHT_MARGIN) / (body.height(offsets) - body.HEIGHT_MARGIN)
+        assert np.all(ratio / overall > 0.9 * 0.9 - 1e-9) and np.all(ratio / overall < 1.1 * 1.1 + 1e-9)
+        # left and right stay symmetric; root follows the leg ratio; floor re-levelled
+        np.testing.assert_allclose(ratio[3], ratio[4])
+        legr = augment.leg_length(a.offsets) / augment.leg_length(offsets)
+        d_new, d_old = np.diff(a.root[:, [0, 2]], axis=0), np.diff(m.root[:, [0, 2]], axis=0)
+        np.testing.assert_allclose(d_new, d_old * legr, atol=1e-12)
+        assert abs(a.joints()[..., 1].min()) < 1e-9
+    heights = np.array(heights)
+    assert heights.min() >= 1.05 - 1e-9 and heights.max() <= 1.95 + 1e-9 and heights.std() > 0.1
+    exact = augment.scaled_offsets(offsets, 1.5, {"legs": 1.1})
+    assert abs(body.height(exact) - 1.5) < 1e-12
