@@ -23,13 +23,15 @@ namespace EgoMDM.Core
         /// x0 = D(x, tau_i); if i &gt; 0: eps = (x - sqrt(aB_i) x0) / sqrt(1 - aB_i),
         /// x = sqrt(aB_{i-1}) x0 + sqrt(1 - aB_{i-1}) eps. K is clamped to [1, T].
         /// Returns false (result zeroed, denoiser not called) when the buffers are shorter than the denoiser's
-        /// sample or the schedule is not created; an always-defined output is the documented fallback.
+        /// sample, the condition is shorter than its ConditionSize, or the schedule is not created; an
+        /// always-defined output is the documented fallback.
         /// </summary>
         public static bool Sample(IDenoiser denoiser, in DiffusionSchedule schedule, int sampleSteps,
             ReadOnlySpan<float> condition, Span<float> noiseInOut, Span<float> result)
         {
             int size = denoiser == null ? 0 : denoiser.SampleSize;
-            if (denoiser == null || !schedule.IsCreated || noiseInOut.Length < size || result.Length < size)
+            if (denoiser == null || !schedule.IsCreated || noiseInOut.Length < size || result.Length < size
+                || condition.Length < denoiser.ConditionSize)
             {
                 result.Clear();
                 return false;
@@ -62,7 +64,7 @@ namespace EgoMDM.Core
         public static bool Regress(IDenoiser denoiser, ReadOnlySpan<float> condition, Span<float> zeroScratch, Span<float> result)
         {
             int size = denoiser == null ? 0 : denoiser.SampleSize;
-            if (denoiser == null || zeroScratch.Length < size || result.Length < size)
+            if (denoiser == null || zeroScratch.Length < size || result.Length < size || condition.Length < denoiser.ConditionSize)
             {
                 result.Clear();
                 return false;

@@ -16,7 +16,7 @@ namespace EgoMDM.Tests
             public bool Record = true;
             public OracleDenoiser(float[] clean) { Clean = clean; }
             public int SampleSize => Clean.Length;
-            public int ConditionSize => 0;
+            public int ConditionSize { get; set; }
             public void Denoise(ReadOnlySpan<float> noisy, int step, ReadOnlySpan<float> condition, Span<float> clean)
             {
                 if (Record) { Steps.Add(step); Inputs.Add(noisy.ToArray()); }
@@ -85,6 +85,9 @@ namespace EgoMDM.Tests
             Assert.That(result, Is.EqualTo(new float[4]));
             Assert.That(DdimSampler.Sample(null, schedule, 5, ReadOnlySpan<float>.Empty, new float[4], result), Is.False);
             Assert.That(DdimSampler.Sample(oracle, default, 5, ReadOnlySpan<float>.Empty, new float[4], result), Is.False);
+            oracle.ConditionSize = 8;
+            Assert.That(DdimSampler.Sample(oracle, schedule, 5, new float[7], new float[4], result), Is.False, "short condition");
+            Assert.That(DdimSampler.Regress(oracle, new float[7], new float[4], result), Is.False, "short condition");
             Assert.That(oracle.Steps.Count, Is.EqualTo(0));
         }
 
