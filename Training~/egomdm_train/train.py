@@ -302,13 +302,16 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
     def elapsed() -> float:
         return elapsed_before + time.time() - start
 
-    def frac() -> float:
+    def lr_progress() -> float:
+        # The cosine follows the planned length (steps or time budget); --max-steps only stops early, so a
+        # run cut into pieces with --resume follows the same schedule as one uninterrupted run.
         parts = [step / cfg.total_steps]
         if budget_s:
             parts.append(elapsed() / budget_s)
-        if max_steps:
-            parts.append(step / max_steps)
         return max(parts)
+
+    def frac() -> float:
+        return max(lr_progress(), step / max_steps if max_steps else 0.0)
 
     def state() -> Dict:
         return {"config": to_dict(cfg), "model": {k: v.detach().cpu() for k, v in model.state_dict().items()},
@@ -375,7 +378,7 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
             x_t = schedule.q_sample(x0n, t, torch.randn_like(x0n))
             pred = model.denoise(x_t, t.to(torch.float32).unsqueeze(-1), ctx)
         loss, main, vel = weighted_loss(pred, x0n, valid, w, cfg.loss.velocity)
-        lr = lr_at(cfg, step, frac())
+        lr = lr_at(cfg, step, lr_progress())
         for g in opt.param_groups:
             g["lr"] = lr
         opt.zero_grad(set_to_none=True)

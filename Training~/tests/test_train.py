@@ -1,0 +1,108 @@
+import os
+
+import numpy as np
+import pytest
+import torch
+
+from egomdm_train.config import load_config, resolve_path
+from egomdm_train.train import (SPLIT_TRAIN, block_weights, build_model, epoch_windows, gather_batch,
+                                load_cache, mask_seed_for, synthetic_data, train, weighted_loss)
+from egomdm_train.sampling import load_model
+
+torch.set_num_threads(1)
+TINY = resolve_path("Training~/configs/tiny.json")
+
+
+def _cfg(**over):
+    return load_config(TINY, over)
+
+
+def _fixed_batch_loss(model, data, cfg):
+    wins = epoch_windows(data, cfg.window, 99, 0)[:8]
+    cond, x, valid, _, _ = gather_batch(data, wins, cfg.window, 0, [mask_seed_for(cfg, 0, i) for i in range(8)])
+    with torch.no_grad():
+        ctx, _ = model.encode_sequence(torch.from_numpy(cond))
+        x0n = model.normalise_x(torch.from_numpy(x))
+        g = torch.Generator().manual_seed(0)
+        t = torch.randint(0, 1000, x0n.shape[:-1], generator=g)
+        from egomdm_train.diffusion import Schedule
+        xt = Schedule().q_sample(x0n, t, torch.randn(x0n.shape, generator=g))
+        pred = model.denoise(xt, t.float().unsqueeze(-1), ctx)
+        return float(weighted_loss(pred, x0n, torch.from_numpy(valid), block_weights(cfg), 0.0)[0])
+
+
+def test_a_few_training_steps_lower_the_loss(tmp_path):
+    cfg = _cfg(lr=3e-3)
+    data = synthetic_data(clips=12, seed=0, min_len=40, max_len=90)
+    torch.manual_seed(cfg.seed)
+    before = _fixed_batch_loss(build_model(cfg, data), data, cfg)
+    summary = train(cfg, data, str(tmp_path), max_steps=60, quiet=True)
+    after = _fixed_batch_loss(load_model(str(tmp_path / "last.pt")), data, cfg)
+    assert after < 0.8 * before, (before, after)
+    assert os.path.isfile(tmp_path / "best.pt") and os.path.isfile(tmp_path / "log.jsonl")
+    assert summary["steps"] == 60 and summary["final_eval"]["heldout_cm"] is not None
+
+
+def test_resume_continues_exactly(tmp_path):
+    cfg = _cfg()
+    data = synthetic_data(clips=8, seed=1, min_len=40, max_len=80)
+    train(cfg, data, str(tmp_path / "a"), max_steps=12, quiet=True)
+    train(cfg, data, str(tmp_path / "b"), max_steps=6, quiet=True)
+    train(cfg, data, str(tmp_path / "b"), max_steps=12, resume=True, quiet=True)
+    a = torch.load(tmp_path / "a" / "last.pt")
+    b = torch.load(tmp_path / "b" / "last.pt")
+    assert a["step"] == b["step"] == 12
+    for k in a["model"]:
+        torch.testing.assert_close(a["model"][k], b["model"][k], rtol=0, atol=1e-6)
+
+
+def test_time_budget_ends_cleanly_with_checkpoints(tmp_path):
+    cfg = _cfg()
+    data = synthetic_data(clips=6, seed=2, min_len=40, max_len=60)
+    summary = train(cfg, data, str(tmp_path), minutes=0.02, quiet=True)
+    assert summary["elapsed_min"] < 0.5 and summary["steps"] > 0
+    assert os.path.isfile(tmp_path / "last.pt") and os.path.isfile(tmp_path / "best.pt")
+
+
+def test_windows_masks_and_padding():
+    cfg = _cfg(window=50)
+    data = synthetic_data(clips=10, seed=3, min_len=20, max_len=140)
+    wins = epoch_windows(data, 50, cfg.seed, 0)
+    np.testing.assert_array_equal(wins, epoch_windows(data, 50, cfg.seed, 0))       # reproducible
+    assert not np.array_equal(wins, epoch_windows(data, 50, cfg.seed, 1))           # reshuffled per epoch
+    assert set(wins[:, 0]) == set(np.nonzero(data.clip_split == SPLIT_TRAIN)[0])
+    seeds = [mask_seed_for(cfg, 0, i) for i in range(len(wins))]
+    cond, x, valid, _, _ = gather_batch(data, wins, 50, 0, seeds)
+    for i, (c, s) in enumerate(wins):
+        n = min(50, int(data.clip_len[c]) - s)
+        assert valid[i].sum() == n and np.all(x[i, n:] == 0)                        # short clip: loss-masked pad
+        m = cond[i, :n, 45:47]
+        assert np.all(cond[i, :n, 33:39][m[:, 0] == 0] == 0) and np.all(cond[i, :n, 39:45][m[:, 1] == 0] == 0)
+    cond2, *_ = gather_batch(data, wins, 50, 0, seeds)
+    np.testing.assert_array_equal(cond, cond2)
+    masked_share = float((cond[:, :, 45:47] == 0).any(axis=(1, 2)).mean())
+    assert 0.0 < masked_share < 1.0 or len(wins) < 10
+
+
+def test_weighted_loss_ignores_padding_and_weights_blocks():
+    pred = torch.zeros(1, 3, 125)
+    target = torch.zeros(1, 3, 125)
+    target[0, 2] = 100.0                     # padded frame: must not count
+    target[0, 0, 4] = 1.0                    # pelvis position (root weight)
+    valid = torch.tensor([[1.0, 1.0, 0.0]])
+    w = torch.zeros(125)
+    w[4] = 2.0
+    w[5] = 2.0
+    total, main, vel = weighted_loss(pred, target, valid, w, 1.0)
+    assert float(main) == pytest.approx((2.0 * 1.0 / 4.0) / 2.0)
+    assert float(vel) == pytest.approx(2.0 * 1.0 / 4.0)   # one valid pair, diff of 1 in dim 4
+
+
+def test_load_cache_reads_the_dataset_layout(tmp_path):
+    d = synthetic_data(clips=4, seed=0, min_len=30, max_len=40)
+    path = tmp_path / "c.npz"
+    np.savez(path, cond=d.cond, x=d.x, clip_start=d.clip_start, clip_len=d.clip_len, clip_split=d.clip_split,
+             joints=np.zeros((len(d.cond), 22, 3), np.float32))
+    back = load_cache(str(path))
+    np.testing.assert_array_equal(back.cond, d.cond)
+    np.testing.assert_array_equal(back.clip_len, d.clip_len)
