@@ -1,0 +1,78 @@
+// Stand-ins for UnityEngine's core types, declared with the kinds Unity 6 uses (fields vs properties, structs vs
+// classes) so that code compiling here compiles in Unity; see the project file.
+using System;
+
+namespace UnityEngine
+{
+    public struct Vector3
+    {
+        public float x;
+        public float y;
+        public float z;
+
+        public Vector3(float x, float y, float z) { this.x = x; this.y = y; this.z = z; }
+    }
+
+    public struct Quaternion
+    {
+        public float x;
+        public float y;
+        public float z;
+        public float w;
+
+        public Quaternion(float x, float y, float z, float w) { this.x = x; this.y = y; this.z = z; this.w = w; }
+
+        public static Quaternion identity => new Quaternion(0f, 0f, 0f, 1f);
+    }
+
+    public class Object
+    {
+        protected Object() { }
+    }
+
+    public class Component : Object
+    {
+        protected Component() { }
+    }
+
+    public class Behaviour : Component
+    {
+        protected Behaviour() { }
+    }
+
+    public class MonoBehaviour : Behaviour
+    {
+        protected MonoBehaviour() { }
+    }
+
+    public class Transform : Component
+    {
+        protected Transform() { }
+
+        public Quaternion rotation { get => throw new NotSupportedException(); set => throw new NotSupportedException(); }
+
+        public Vector3 TransformPoint(Vector3 position) => throw new NotSupportedException();
+    }
+
+    public static class Time
+    {
+        public static double unscaledTimeAsDouble => throw new NotSupportedException();
+    }
+
+    [AttributeUsage(AttributeTargets.Class)]
+    public sealed class AddComponentMenu : Attribute
+    {
+        public AddComponentMenu(string menuName) { }
+    }
+
+    [AttributeUsage(AttributeTargets.Class)]
+    public sealed class DisallowMultipleComponent : Attribute
+    {
+    }
+
+    [AttributeUsage(AttributeTargets.Field)]
+    public sealed class TooltipAttribute : Attribute
+    {
+        public TooltipAttribute(string tooltip) { }
+    }
+}

@@ -1,0 +1,29 @@
+// Stand-ins for Unity.Mathematics (a package the API database lacks: see package-api.txt for the sources).
+namespace Unity.Mathematics
+{
+    public struct float3
+    {
+        public float x;
+        public float y;
+        public float z;
+
+        public float3(float x, float y, float z) { this.x = x; this.y = y; this.z = z; }
+    }
+
+    public struct float4
+    {
+        public float x;
+        public float y;
+        public float z;
+        public float w;
+
+        public float4(float x, float y, float z, float w) { this.x = x; this.y = y; this.z = z; this.w = w; }
+    }
+
+    public struct quaternion
+    {
+        public float4 value;
+
+        public quaternion(float x, float y, float z, float w) { value = new float4(x, y, z, w); }
+    }
+}
