@@ -25,9 +25,30 @@ namespace EgoMDM.Tests
                 double tick = k / 60.0;
                 DevicePose p = r.Sample(Device.LeftController, tick);
                 Assert.That(Vec3.Distance(p.position, LinearPosition(tick)), Is.LessThan(2e-6f), "tick " + k);
-                Assert.That(Quat.Angle(p.rotation, SteadyRotation(tick)), Is.LessThan(1e-3f), "tick " + k);
+                // Slerp of a steady spin is exact; compare components (acos near 1 would hide 1e-4 rad errors).
+                Quat e = SteadyRotation(tick);
+                float sign = Quat.Dot(p.rotation, e) < 0 ? -1f : 1f;
+                float err = MathF.Abs(p.rotation.x - sign * e.x) + MathF.Abs(p.rotation.y - sign * e.y)
+                    + MathF.Abs(p.rotation.z - sign * e.z) + MathF.Abs(p.rotation.w - sign * e.w);
+                Assert.That(err, Is.LessThan(2e-5f), "tick " + k);
                 Assert.That(p.isTracked, Is.True);
                 Assert.That(p.timestamp, Is.EqualTo(tick));
+            }
+        }
+
+        [Test]
+        public void SparseSamplesOfAFastSpinFollowTheGreatCircle()
+        {
+            // 5 Hz samples, 0.4 rad apart: a normalised lerp would be off by ~1e-4 in the quaternion between samples.
+            var r = new DeviceResampler();
+            for (int i = 0; i <= 5; i++) r.Add(Device.Head, At(0.2 * i));
+            for (int k = 1; k < 60; k++)
+            {
+                double tick = k / 60.0;
+                Quat p = r.Sample(Device.Head, tick).rotation, e = SteadyRotation(tick);
+                float sign = Quat.Dot(p, e) < 0 ? -1f : 1f;
+                float err = MathF.Abs(p.x - sign * e.x) + MathF.Abs(p.y - sign * e.y) + MathF.Abs(p.z - sign * e.z) + MathF.Abs(p.w - sign * e.w);
+                Assert.That(err, Is.LessThan(2e-5f), "tick " + k);
             }
         }
 
