@@ -55,8 +55,8 @@ class TrainConfig:
     mask_seed: int = 12345           # masking generator seed = f(mask_seed, epoch, window)
     checkpoint_minutes: float = 5.0
     eval_minutes: float = 5.0
-    eval_clips: int = 48
-    eval_frames: int = 600
+    eval_clips: int = 32
+    eval_frames: int = 480
     eval_steps: int = 5
     model: ModelConfig = field(default_factory=ModelConfig)
     loss: LossConfig = field(default_factory=LossConfig)
