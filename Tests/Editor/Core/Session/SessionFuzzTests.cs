@@ -77,6 +77,12 @@ namespace EgoMDM.Tests
                     }
                 }
 
+                if (mode != 0)
+                {
+                    // A flip undone by a second one, or a byte overwritten by itself, is no damage.
+                    touched.Clear();
+                    for (int i = 0; i < data.Length; i++) if (data[i] != clean[i]) touched.Add(i);
+                }
                 SessionReadResult r;
                 try { r = SessionReader.Read(data); }
                 catch (SessionFormatException)

@@ -1,0 +1,67 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using EgoMDM.Core;
+using NUnit.Framework;
+
+namespace EgoMDM.Tests
+{
+    /// <summary>
+    /// Cross-language checks with Tests/Golden/session: the Python writer's file must equal the C# writer's bytes
+    /// for the same content, and the C#-written crashed recording (read by Training~/tests/test_session.py) must
+    /// stay what this code writes. EGOMDM_WRITE_GOLDEN=1 rewrites the C# file.
+    /// </summary>
+    public class SessionGoldenTests
+    {
+        static string PathOf(string name) => Path.Combine(GoldenFile.Directory, "session", name);
+
+        [Test]
+        public void PythonWrittenSessionReadsBackExactly()
+        {
+            string path = PathOf(SessionTestData.PythonGoldenName);
+            if (!File.Exists(path)) Assert.Ignore("run: cd Training~ && python3 -m egomdm_train.session --write-golden");
+            SessionReadResult r = SessionReader.ReadFile(path);
+            Assert.IsTrue(r.IsClean, string.Join("; ", r.Damage));
+            SessionAssert.SessionsEqual(SessionTestData.GoldenSession(), r.Session);
+            Assert.AreEqual("Gr\u00fc\u00dfe \u2713", r.Session.metadata.GetTag("note"));
+        }
+
+        [Test]
+        public void CSharpWriterIsByteIdenticalToPythonWriter()
+        {
+            string path = PathOf(SessionTestData.PythonGoldenName);
+            if (!File.Exists(path)) Assert.Ignore("run: cd Training~ && python3 -m egomdm_train.session --write-golden");
+            byte[] python = File.ReadAllBytes(path);
+            byte[] csharp = SessionWriter.ToBytes(SessionTestData.GoldenSession(), SessionTestData.GoldenSamplesPerChunk, SessionTestData.GoldenFramesPerChunk);
+            Assert.AreEqual(python.Length, csharp.Length, "length");
+            for (int i = 0; i < python.Length; i++)
+                if (python[i] != csharp[i]) Assert.Fail($"first difference at byte {i}: python 0x{python[i]:X2}, C# 0x{csharp[i]:X2}");
+        }
+
+        [Test]
+        public void CrashedLiveRecordingGoldenIsCurrent()
+        {
+            byte[] bytes = SessionTestData.CrashedLiveRecording();
+            string path = PathOf(SessionTestData.CSharpLiveName);
+            if (Environment.GetEnvironmentVariable("EGOMDM_WRITE_GOLDEN") == "1")
+            {
+                Directory.CreateDirectory(Path.GetDirectoryName(path));
+                File.WriteAllBytes(path, bytes);
+            }
+            Assert.IsTrue(File.Exists(path), "missing " + path + " (run the tests once with EGOMDM_WRITE_GOLDEN=1)");
+            CollectionAssert.AreEqual(File.ReadAllBytes(path), bytes);
+
+            SessionReadResult r = SessionReader.Read(bytes);
+            var kinds = new List<SessionDamageKind>();
+            foreach (SessionDamage d in r.Damage) kinds.Add(d.Kind);
+            CollectionAssert.AreEqual(new[] { SessionDamageKind.TruncatedChunk, SessionDamageKind.MissingEnd }, kinds);
+            Assert.AreEqual(6, r.Damage[0].Sequence);
+            Assert.AreEqual(bytes.Length - 18, r.Damage[0].Offset);
+            Assert.AreEqual(12, r.Session.samples.Length);
+            Assert.AreEqual(4, r.Session.FrameCount);
+            var types = new List<string>();
+            foreach (SessionChunkInfo c in r.Chunks) types.Add(SessionFormat.TypeName(c.Type));
+            CollectionAssert.AreEqual(new[] { "META", "DEVS", "BODY", "DEVS", "DEVS", "BODY" }, types);
+        }
+    }
+}

@@ -1,0 +1,674 @@
+"""Reader and writer of recorded sessions (``.egosession``), the format of Documentation~/session-format.md.
+
+Mirrors Runtime/Core/Session: for the same content and chunk sizes the writers produce identical bytes, and
+the reader reports the same damage findings (kind, byte offset, length, sequence) and recovers the same data.
+Arrays are numpy: samples as one structured array (the on-disk record layout), ground truth as float arrays.
+"""
+from __future__ import annotations
+
+import struct
+import zlib
+from dataclasses import dataclass, field
+from typing import List, Optional, Tuple
+
+import numpy as np
+
+FILE_EXTENSION = ".egosession"
+MAGIC = b"EGOSESS\x00"
+MAJOR_VERSION, MINOR_VERSION = 1, 0
+HEADER_SIZE = 16
+CHUNK_SYNC = b"CHNK"
+CHUNK_HEADER_SIZE, CHUNK_OVERHEAD = 16, 20
+MAX_PAYLOAD_LENGTH = 16 * 1024 * 1024
+TYPE_META, TYPE_DEVICES, TYPE_BODY, TYPE_END = b"META", b"DEVS", b"BODY", b"END "
+NUM_JOINTS = 22
+MAX_DEVICES = 8
+RECORD_TABLE_HEADER_SIZE = 6
+DEFAULT_SAMPLES_PER_CHUNK, DEFAULT_FRAMES_PER_CHUNK = 256, 60
+
+# The on-disk records, packed little-endian: numpy reads and writes them without a per-record loop.
+SAMPLE_DTYPE = np.dtype([("device", "u1"), ("flags", "u1"), ("t", "<f8"), ("pos", "<f4", (3,)), ("rot", "<f4", (4,))])
+BODY_DTYPE = np.dtype([("t", "<f8"), ("root", "<f4", (3,)), ("joints", "<f4", (NUM_JOINTS, 3)),
+                       ("local_rot", "<f4", (NUM_JOINTS, 4))])
+assert SAMPLE_DTYPE.itemsize == 38 and BODY_DTYPE.itemsize == 636
+
+DAMAGE_KINDS = ("HeaderCorrupt", "TruncatedChunk", "BadSync", "BadLength", "CrcMismatch", "SequenceGap",
+                "MalformedPayload", "InvalidValues", "MissingMetadata", "UnexpectedChunk", "MissingEnd",
+                "CountMismatch", "TrailingData")
+
+
+class SessionFormatError(ValueError):
+    """Not a session this reader can read (wrong magic, unknown major version); damage never raises."""
+
+
+def _crc_table() -> List[int]:
+    table = []
+    for n in range(256):
+        c = n
+        for _ in range(8):
+            c = 0xEDB88320 ^ (c >> 1) if c & 1 else c >> 1
+        table.append(c)
+    return table
+
+
+_TABLE = _crc_table()
+
+
+def crc32_table_driven(data: bytes) -> int:
+    """The IEEE CRC-32 written out (one table lookup per byte): the reference that ``crc32`` must equal."""
+    c = 0xFFFFFFFF
+    for b in data:
+        c = _TABLE[(c ^ b) & 0xFF] ^ (c >> 8)
+    return c ^ 0xFFFFFFFF
+
+
+def crc32(data) -> int:
+    """IEEE CRC-32; zlib's C implementation computes the same function as ``crc32_table_driven``, much faster."""
+    return zlib.crc32(data) & 0xFFFFFFFF
+
+
+@dataclass
+class DeviceInfo:
+    name: str
+    nominal_rate: float = 0.0
+
+
+@dataclass
+class SessionMetadata:
+    creation_time_unix: float = 0.0
+    user_height: float = 0.0
+    body_frame_rate: float = 60.0
+    devices: List[DeviceInfo] = field(default_factory=lambda: [DeviceInfo("head"), DeviceInfo("left"), DeviceInfo("right")])
+    rest_offsets: Optional[np.ndarray] = None  # (22, 3) float32, or None
+    model_hash: str = ""
+    tags: List[Tuple[str, str]] = field(default_factory=list)
+
+    @staticmethod
+    def for_head_and_controllers(rate: float) -> "SessionMetadata":
+        return SessionMetadata(devices=[DeviceInfo("head", rate), DeviceInfo("left", rate), DeviceInfo("right", rate)])
+
+    def tag(self, key: str) -> Optional[str]:
+        for k, v in self.tags:
+            if k == key:
+                return v
+        return None
+
+
+@dataclass
+class Session:
+    metadata: SessionMetadata = field(default_factory=SessionMetadata)
+    samples: np.ndarray = field(default_factory=lambda: np.zeros(0, SAMPLE_DTYPE))
+    frames: np.ndarray = field(default_factory=lambda: np.zeros(0, BODY_DTYPE))
+
+    @property
+    def frame_count(self) -> int:
+        return len(self.frames)
+
+    def device_stream(self, device: int):
+        """(t [n], pos [n,3], rot [n,4], tracked [n] bool) of one device, in recording order."""
+        s = self.samples[self.samples["device"] == device]
+        return s["t"].copy(), s["pos"].astype(np.float32), s["rot"].astype(np.float32), (s["flags"] & 1) != 0
+
+
+def make_samples(device, t, pos, rot, tracked) -> np.ndarray:
+    """Packs per-sample columns into the record array (broadcasts scalars)."""
+    t = np.asarray(t, dtype=np.float64).reshape(-1)
+    out = np.zeros(len(t), SAMPLE_DTYPE)
+    out["device"] = device
+    out["flags"] = np.asarray(tracked, dtype=bool).astype(np.uint8)
+    out["t"] = t
+    out["pos"] = pos
+    out["rot"] = rot
+    return out
+
+
+def make_frames(t, root, joints, local_rot) -> np.ndarray:
+    t = np.asarray(t, dtype=np.float64).reshape(-1)
+    out = np.zeros(len(t), BODY_DTYPE)
+    out["t"] = t
+    out["root"] = root
+    out["joints"] = joints
+    out["local_rot"] = local_rot
+    return out
+
+
+@dataclass
+class Damage:
+    kind: str
+    offset: int
+    length: int
+    sequence: int
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.kind} at byte {self.offset} (+{self.length}), chunk #{self.sequence}: {self.message}"
+
+
+@dataclass
+class ChunkInfo:
+    offset: int
+    type: bytes
+    sequence: int
+    payload_length: int
+    used: bool
+
+
+@dataclass
+class ReadResult:
+    session: Session
+    damage: List[Damage]
+    chunks: List[ChunkInfo]
+    minor_version: int
+    skipped_unknown_chunks: int
+
+    @property
+    def is_clean(self) -> bool:
+        return not self.damage
+
+    def kinds(self) -> List[str]:
+        return [d.kind for d in self.damage]
+
+
+# ---------------------------------------------------------------------------------------------------- writing
+
+def _string(s: str) -> bytes:
+    b = (s or "").encode("utf-8")
+    if len(b) > 0xFFFF:
+        raise ValueError("a metadata string is longer than 65535 UTF-8 bytes")
+    return struct.pack("<H", len(b)) + b
+
+
+def encode_metadata(m: SessionMetadata) -> bytes:
+    if not 1 <= len(m.devices) <= MAX_DEVICES:
+        raise ValueError(f"a session has 1..{MAX_DEVICES} devices, not {len(m.devices)}")
+    out = [struct.pack("<dffB", m.creation_time_unix, m.user_height, m.body_frame_rate, len(m.devices))]
+    for d in m.devices:
+        out.append(_string(d.name) + struct.pack("<f", d.nominal_rate))
+    if m.rest_offsets is None:
+        out.append(b"\x00")
+    else:
+        offsets = np.asarray(m.rest_offsets, dtype="<f4")
+        if offsets.shape != (NUM_JOINTS, 3):
+            raise ValueError("rest_offsets must be (22, 3)")
+        out.append(b"\x01" + offsets.tobytes())
+    out.append(_string(m.model_hash))
+    if len(m.tags) > 0xFFFF:
+        raise ValueError("too many tags")
+    out.append(struct.pack("<H", len(m.tags)))
+    for k, v in m.tags:
+        out.append(_string(k) + _string(v))
+    return b"".join(out)
+
+
+def file_header() -> bytes:
+    h = MAGIC + struct.pack("<HH", MAJOR_VERSION, MINOR_VERSION)
+    return h + struct.pack("<I", crc32(h))
+
+
+def chunk(type_: bytes, sequence: int, payload: bytes) -> bytes:
+    body = type_ + struct.pack("<II", sequence, len(payload)) + payload
+    return CHUNK_SYNC + body + struct.pack("<I", crc32(body))
+
+
+def _records_payload(records: np.ndarray) -> bytes:
+    return struct.pack("<IH", len(records), records.dtype.itemsize) + records.tobytes()
+
+
+class SessionWriter:
+    """Streams a recording like the C# SessionWriter: a DEVS chunk every N samples, a BODY chunk every M frames."""
+
+    def __init__(self, f, metadata: SessionMetadata, samples_per_chunk: int = DEFAULT_SAMPLES_PER_CHUNK,
+                 frames_per_chunk: int = DEFAULT_FRAMES_PER_CHUNK):
+        if samples_per_chunk < 1 or frames_per_chunk < 1:
+            raise ValueError("chunk sizes must be positive")
+        self._f = f
+        self._n, self._m = samples_per_chunk, frames_per_chunk
+        self._device_count = len(metadata.devices)
+        self._samples: List[np.ndarray] = []
+        self._frames: List[np.ndarray] = []
+        self._pending_samples = self._pending_frames = 0
+        self._sequence = 0
+        self.total_samples = self.total_frames = 0
+        self._finished = False
+        meta = encode_metadata(metadata)
+        f.write(file_header())
+        self._write(TYPE_META, meta)
+
+    def _write(self, type_: bytes, payload: bytes) -> None:
+        self._f.write(chunk(type_, self._sequence, payload))
+        self._sequence += 1
+
+    def append_samples(self, records: np.ndarray) -> None:
+        """Appends sample records (SAMPLE_DTYPE) in order; records of unknown devices are refused (ValueError)."""
+        if self._finished:
+            raise ValueError("writer is finished")
+        records = np.asarray(records, dtype=SAMPLE_DTYPE).reshape(-1)
+        if np.any(records["device"] >= self._device_count):
+            raise ValueError("sample names a device the metadata does not list")
+        i = 0
+        while i < len(records):
+            take = min(self._n - self._pending_samples, len(records) - i)
+            self._samples.append(records[i:i + take])
+            self._pending_samples += take
+            self.total_samples += take
+            i += take
+            if self._pending_samples == self._n:
+                self._emit_samples()
+
+    def append_frames(self, records: np.ndarray) -> None:
+        if self._finished:
+            raise ValueError("writer is finished")
+        records = np.asarray(records, dtype=BODY_DTYPE).reshape(-1)
+        i = 0
+        while i < len(records):
+            take = min(self._m - self._pending_frames, len(records) - i)
+            self._frames.append(records[i:i + take])
+            self._pending_frames += take
+            self.total_frames += take
+            i += take
+            if self._pending_frames == self._m:
+                self._emit_frames()
+
+    def _emit_samples(self) -> None:
+        if self._pending_samples:
+            self._write(TYPE_DEVICES, _records_payload(np.concatenate(self._samples)))
+            self._samples, self._pending_samples = [], 0
+
+    def _emit_frames(self) -> None:
+        if self._pending_frames:
+            self._write(TYPE_BODY, _records_payload(np.concatenate(self._frames)))
+            self._frames, self._pending_frames = [], 0
+
+    def flush(self) -> None:
+        if self._finished:
+            return
+        self._emit_samples()
+        self._emit_frames()
+        self._f.flush()
+
+    def finish(self) -> None:
+        if self._finished:
+            return
+        self._emit_samples()
+        self._emit_frames()
+        self._write(TYPE_END, struct.pack("<II", self.total_samples & 0xFFFFFFFF, self.total_frames & 0xFFFFFFFF))
+        self._f.flush()
+        self._finished = True
+
+
+class _Buffer:
+    def __init__(self):
+        self.parts: List[bytes] = []
+
+    def write(self, b: bytes) -> None:
+        self.parts.append(bytes(b))
+
+    def flush(self) -> None:
+        pass
+
+
+def to_bytes(session: Session, samples_per_chunk: int = DEFAULT_SAMPLES_PER_CHUNK,
+             frames_per_chunk: int = DEFAULT_FRAMES_PER_CHUNK) -> bytes:
+    """The canonical layout (META, all DEVS, all BODY, END): byte-identical to the C# SessionWriter.Write."""
+    buf = _Buffer()
+    w = SessionWriter(buf, session.metadata, samples_per_chunk, frames_per_chunk)
+    w.append_samples(session.samples)
+    w._emit_samples()
+    w.append_frames(session.frames)
+    w.finish()
+    return b"".join(buf.parts)
+
+
+def write_session(path: str, session: Session, samples_per_chunk: int = DEFAULT_SAMPLES_PER_CHUNK,
+                  frames_per_chunk: int = DEFAULT_FRAMES_PER_CHUNK) -> None:
+    data = to_bytes(session, samples_per_chunk, frames_per_chunk)
+    with open(path, "wb") as f:
+        f.write(data)
+
+
+# ---------------------------------------------------------------------------------------------------- reading
+
+class _Cursor:
+    """Bounds-checked reads over a META payload: running past the end sets ``ok`` instead of raising."""
+
+    def __init__(self, data: bytes):
+        self.d, self.at, self.ok = data, 0, True
+
+    def take(self, n: int) -> Optional[bytes]:
+        if not self.ok or len(self.d) - self.at < n:
+            self.ok = False
+            return None
+        b = self.d[self.at:self.at + n]
+        self.at += n
+        return b
+
+    def unpack(self, fmt: str, default):
+        b = self.take(struct.calcsize(fmt))
+        return struct.unpack(fmt, b)[0] if b is not None else default
+
+    def string(self) -> str:
+        n = self.unpack("<H", 0)
+        b = self.take(n)
+        return b.decode("utf-8", errors="replace") if b is not None else ""
+
+
+def decode_metadata(payload: bytes) -> Tuple[Optional[SessionMetadata], Optional[str]]:
+    c = _Cursor(payload)
+    m = SessionMetadata(devices=[])
+    m.creation_time_unix = c.unpack("<d", 0.0)
+    m.user_height = c.unpack("<f", 0.0)
+    m.body_frame_rate = c.unpack("<f", 0.0)
+    n = c.unpack("<B", 0)
+    if c.ok and not 1 <= n <= MAX_DEVICES:
+        return None, f"device count {n} outside 1..{MAX_DEVICES}"
+    for _ in range(n):
+        if not c.ok:
+            break
+        name = c.string()
+        m.devices.append(DeviceInfo(name, c.unpack("<f", 0.0)))
+    has_shape = c.unpack("<B", 0)
+    if c.ok and has_shape > 1:
+        return None, f"body-shape flag {has_shape} is neither 0 nor 1"
+    if has_shape == 1:
+        b = c.take(NUM_JOINTS * 12)
+        if b is not None:
+            m.rest_offsets = np.frombuffer(b, dtype="<f4").reshape(NUM_JOINTS, 3).astype(np.float32)
+    m.model_hash = c.string()
+    tag_count = c.unpack("<H", 0)
+    for _ in range(tag_count):
+        if not c.ok:
+            break
+        k = c.string()
+        m.tags.append((k, c.string()))
+    if not c.ok:
+        return None, f"fields run past the {len(payload)}-byte payload"
+    finite = np.isfinite([m.creation_time_unix, m.user_height, m.body_frame_rate]).all()
+    if m.rest_offsets is not None:
+        finite = finite and np.isfinite(m.rest_offsets).all()
+    if not finite:
+        return None, "non-finite numbers"
+    return m, None
+
+
+def _type_name(t: bytes) -> str:
+    return "".join(chr(b) if 0x20 <= b < 0x7F else "?" for b in t)
+
+
+def _try_chunk(data: bytes, pos: int):
+    """(ok, type, sequence, length, failure kind, why) for the chunk at ``pos``, checks in the C# order."""
+    available = len(data) - pos
+    if data[pos:pos + min(4, available)] != CHUNK_SYNC[:min(4, available)]:
+        return False, b"", 0, 0, "BadSync", 'no chunk sync marker "CHNK" where a chunk should start'
+    if available < CHUNK_HEADER_SIZE:
+        return False, b"", 0, 0, "TruncatedChunk", f"file ends inside a chunk header ({available} of {CHUNK_HEADER_SIZE} bytes)"
+    type_ = data[pos + 4:pos + 8]
+    sequence, length = struct.unpack_from("<II", data, pos + 8)
+    if length > MAX_PAYLOAD_LENGTH:
+        return False, type_, sequence, 0, "BadLength", f"payload length {length} over the limit of {MAX_PAYLOAD_LENGTH}"
+    if available < CHUNK_OVERHEAD + length:
+        return (False, type_, sequence, length, "TruncatedChunk",
+                f"file ends inside chunk {_type_name(type_)} #{sequence} ({available} of {CHUNK_OVERHEAD + length} bytes present)")
+    stored = struct.unpack_from("<I", data, pos + CHUNK_HEADER_SIZE + length)[0]
+    actual = crc32(data[pos + 4:pos + CHUNK_HEADER_SIZE + length])
+    if stored != actual:
+        return (False, type_, sequence, length, "CrcMismatch",
+                f"CRC mismatch in chunk {_type_name(type_)} #{sequence} (stored 0x{stored:08X}, computed 0x{actual:08X})")
+    return True, type_, sequence, length, None, None
+
+
+def _find_next_chunk(data: bytes, start: int) -> int:
+    at = start
+    while at + CHUNK_OVERHEAD <= len(data):
+        hit = data.find(CHUNK_SYNC, at)
+        if hit < 0:
+            return -1
+        if _try_chunk(data, hit)[0]:
+            return hit
+        at = hit + 1
+    return -1
+
+
+class _State:
+    def __init__(self):
+        self.damage: List[Damage] = []
+        self.chunks: List[ChunkInfo] = []
+        self.samples: List[np.ndarray] = []
+        self.frames: List[np.ndarray] = []
+        self.metadata: Optional[SessionMetadata] = None
+        self.max_device = -1
+        self.recorded_samples = self.recorded_frames = 0
+        self.saw_end = False
+        self.end_counts = (0, 0)
+        self.end_offset = self.end_sequence = 0
+        self.skipped_unknown = 0
+
+    def add(self, kind, offset, length, sequence, message):
+        self.damage.append(Damage(kind, int(offset), int(length), int(sequence), message))
+
+
+def _record_table(payload: bytes, min_size: int):
+    if len(payload) < RECORD_TABLE_HEADER_SIZE:
+        return None, None, f"payload of {len(payload)} bytes has no record table"
+    n, size = struct.unpack_from("<IH", payload, 0)
+    if size < min_size:
+        return None, None, f"record size {size} below {min_size}"
+    if RECORD_TABLE_HEADER_SIZE + n * size != len(payload):
+        return None, None, f"{n} records of {size} bytes do not fill the {len(payload)}-byte payload"
+    return n, size, None
+
+
+def _records(payload: bytes, n: int, size: int, dtype: np.dtype) -> np.ndarray:
+    """The first ``dtype.itemsize`` bytes of each record: newer, longer records keep their known prefix."""
+    raw = np.frombuffer(payload, dtype=np.uint8, offset=RECORD_TABLE_HEADER_SIZE).reshape(n, size)
+    return np.ascontiguousarray(raw[:, :dtype.itemsize]).view(dtype).reshape(n).copy()
+
+
+def _read_samples(payload, sequence, pos, st: _State) -> bool:
+    chunk_bytes = CHUNK_OVERHEAD + len(payload)
+    n, size, why = _record_table(payload, SAMPLE_DTYPE.itemsize)
+    if why:
+        st.add("MalformedPayload", pos, chunk_bytes, sequence, "DEVS: " + why)
+        return False
+    rec = _records(payload, n, size, SAMPLE_DTYPE)
+    limit = len(st.metadata.devices) if st.metadata is not None else MAX_DEVICES
+    bad_device = np.nonzero(rec["device"] >= limit)[0]
+    if len(bad_device):
+        i = int(bad_device[0])
+        st.add("MalformedPayload", pos, chunk_bytes, sequence,
+               f"DEVS: record {i} names device {int(rec['device'][i])}, the session has {limit}")
+        return False
+    rec["flags"] &= 1
+    good_t = np.isfinite(rec["t"])
+    bad_pos = ~np.isfinite(rec["pos"]).all(axis=1)
+    bad_rot = ~np.isfinite(rec["rot"]).all(axis=1)
+    rec["pos"][bad_pos] = 0.0
+    rec["flags"][bad_pos] = 0
+    rec["rot"][bad_rot] = (0.0, 0.0, 0.0, 1.0)
+    dropped = int((~good_t).sum())
+    repaired = int(((bad_pos | bad_rot) & good_t).sum())
+    rec = rec[good_t]
+    if len(rec):
+        st.max_device = max(st.max_device, int(rec["device"].max()))
+    st.samples.append(rec)
+    st.recorded_samples += n
+    if dropped + repaired:
+        st.add("InvalidValues", pos, chunk_bytes, sequence,
+               f"DEVS: {dropped} samples with a non-finite timestamp dropped, {repaired} with non-finite position or rotation repaired")
+    return True
+
+
+def _read_frames(payload, sequence, pos, st: _State) -> bool:
+    chunk_bytes = CHUNK_OVERHEAD + len(payload)
+    n, size, why = _record_table(payload, BODY_DTYPE.itemsize)
+    if why:
+        st.add("MalformedPayload", pos, chunk_bytes, sequence, "BODY: " + why)
+        return False
+    rec = _records(payload, n, size, BODY_DTYPE)
+    ok = (np.isfinite(rec["t"]) & np.isfinite(rec["root"]).all(axis=1)
+          & np.isfinite(rec["joints"]).all(axis=(1, 2)) & np.isfinite(rec["local_rot"]).all(axis=(1, 2)))
+    st.frames.append(rec[ok])
+    st.recorded_frames += n
+    dropped = int((~ok).sum())
+    if dropped:
+        st.add("InvalidValues", pos, chunk_bytes, sequence, f"BODY: {dropped} frames with non-finite values dropped")
+    return True
+
+
+def _dispatch(payload: bytes, type_: bytes, sequence: int, pos: int, st: _State) -> bool:
+    if type_ == TYPE_META:
+        if st.metadata is not None:
+            st.add("UnexpectedChunk", pos, CHUNK_OVERHEAD + len(payload), sequence, "a second META chunk; the first one is kept")
+            return False
+        meta, why = decode_metadata(payload)
+        if meta is None:
+            st.add("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence, "META: " + why)
+            return False
+        st.metadata = meta
+        return True
+    if type_ == TYPE_DEVICES:
+        return _read_samples(payload, sequence, pos, st)
+    if type_ == TYPE_BODY:
+        return _read_frames(payload, sequence, pos, st)
+    if type_ == TYPE_END:
+        st.saw_end = True
+        if len(payload) < 8:
+            st.add("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence, f"END payload has {len(payload)} bytes, needs 8")
+            return False
+        st.end_counts = struct.unpack_from("<II", payload, 0)
+        st.end_offset, st.end_sequence = pos, sequence
+        return True
+    st.skipped_unknown += 1
+    return False
+
+
+def read_bytes(data: bytes) -> ReadResult:
+    """Reads a session; damage becomes findings, only a non-session raises SessionFormatError."""
+    data = bytes(data)
+    if len(data) < len(MAGIC) or data[:len(MAGIC)] != MAGIC:
+        raise SessionFormatError('not an .egosession file: it does not start with the bytes "EGOSESS\\0" '
+                                 "(Documentation~/session-format.md)")
+    st = _State()
+    minor = 0
+    if len(data) < HEADER_SIZE:
+        st.add("HeaderCorrupt", 0, len(data), -1,
+               f"file header cut off after {len(data)} of {HEADER_SIZE} bytes; version 1.0 assumed")
+    else:
+        major, minor_read = struct.unpack_from("<HH", data, 8)
+        if crc32(data[:12]) != struct.unpack_from("<I", data, 12)[0]:
+            st.add("HeaderCorrupt", 0, HEADER_SIZE, -1,
+                   f"file header CRC wrong (version field reads {major}.{minor_read}); version 1.0 assumed")
+        elif major != MAJOR_VERSION:
+            raise SessionFormatError(f"session format version {major}.{minor_read} is not supported: "
+                                     f"this reader knows version {MAJOR_VERSION}.x")
+        else:
+            minor = minor_read
+
+    pos, expected, after_loss = HEADER_SIZE, 0, False
+    while pos < len(data):
+        if st.saw_end:
+            st.add("TrailingData", pos, len(data) - pos, -1, f"{len(data) - pos} bytes after the END chunk ignored")
+            break
+        ok, type_, sequence, length, failure, why = _try_chunk(data, pos)
+        if ok:
+            if not (sequence == expected or (after_loss and sequence == expected + 1)):
+                tail = f": chunks {expected}..{sequence - 1} lost" if sequence > expected else ": out of order"
+                st.add("SequenceGap", pos, 0, sequence, f"chunk sequence {sequence}, expected {expected}" + tail)
+            expected, after_loss = sequence + 1, False
+            used = _dispatch(data[pos + CHUNK_HEADER_SIZE:pos + CHUNK_HEADER_SIZE + length], type_, sequence, pos, st)
+            st.chunks.append(ChunkInfo(pos, type_, sequence, length, used))
+            pos += CHUNK_OVERHEAD + length
+            continue
+        nxt = _find_next_chunk(data, pos + 1)
+        lost = (len(data) if nxt < 0 else nxt) - pos
+        tail = f"; nothing readable in the last {lost} bytes" if nxt < 0 else f"; skipped {lost} bytes, resumed at byte {nxt}"
+        st.add(failure, pos, lost, expected, why + tail)
+        if nxt < 0:
+            break
+        after_loss, pos = True, nxt
+
+    if st.metadata is None:
+        st.metadata = SessionMetadata()
+        for d in range(3, st.max_device + 1):
+            st.metadata.devices.append(DeviceInfo(f"device{d}"))
+        st.add("MissingMetadata", HEADER_SIZE, 0, 0,
+               "no intact META chunk; defaults used (head, left, right; unknown rates, height and body shape)")
+    if not st.saw_end:
+        st.add("MissingEnd", len(data), 0, -1, "no END chunk: the recording was not closed")
+    elif st.end_counts != (st.recorded_samples, st.recorded_frames):
+        st.add("CountMismatch", st.end_offset, 0, st.end_sequence,
+               f"END counts {st.end_counts[0]} samples and {st.end_counts[1]} frames, "
+               f"{st.recorded_samples} and {st.recorded_frames} were found")
+    samples = np.concatenate(st.samples) if st.samples else np.zeros(0, SAMPLE_DTYPE)
+    frames = np.concatenate(st.frames) if st.frames else np.zeros(0, BODY_DTYPE)
+    return ReadResult(Session(st.metadata, samples, frames), st.damage, st.chunks, minor, st.skipped_unknown)
+
+
+def read_session(path: str) -> ReadResult:
+    with open(path, "rb") as f:
+        return read_bytes(f.read())
+
+
+# ---------------------------------------------------------------------------------------------------- golden files
+
+GOLDEN_SAMPLES_PER_CHUNK, GOLDEN_FRAMES_PER_CHUNK = 4, 2
+PYTHON_GOLDEN_NAME = "python_written.egosession"
+CSHARP_LIVE_NAME = "csharp_live.egosession"
+
+
+def golden_metadata() -> SessionMetadata:
+    """Mirrors Tests/Editor/Core/Session/SessionTestData.cs: dyadic values, exact in float32 on both sides."""
+    m = SessionMetadata.for_head_and_controllers(72.0)
+    m.devices[0] = DeviceInfo("HMD \u00f6", 72.0)
+    m.creation_time_unix = 1700000000.5
+    m.user_height = 1.75
+    m.body_frame_rate = 60.0
+    j = np.arange(NUM_JOINTS)  # integers, so that -0 stays +0.0 as in the C# formulas
+    m.rest_offsets = np.stack([j / 32, -j / 64, 0 * j], axis=1).astype(np.float32)
+    m.model_hash = "sha256:00ff"
+    m.tags = [("subject", "golden"), ("note", "Gr\u00fc\u00dfe \u2713")]
+    return m
+
+
+def golden_sample(i: int) -> np.ndarray:
+    rot = (0.0, 0.0, 0.0, 1.0) if i % 2 == 0 else (0.5, -0.5, 0.5, 0.5)
+    return make_samples(i % 3, i / 64.0, (i / 8, 1 + i / 16, -i / 32), rot, i % 4 != 3)
+
+
+def golden_frame(f: int) -> np.ndarray:
+    j = np.arange(NUM_JOINTS)  # integers, so that -0 stays +0.0 as in the C# formulas
+    joints = np.stack([j / 16, f / 2 + j / 32, -j / 64], axis=1)
+    rot = np.where(((j + f) % 2 == 0)[:, None], [0.0, 0.0, 0.0, 1.0], [0.5, 0.5, -0.5, 0.5])
+    return make_frames(f / 60.0, (f / 4, 0.875, f / 8), joints, rot)
+
+
+def golden_session(sample_count: int = 10, frame_count: int = 3) -> Session:
+    samples = np.concatenate([golden_sample(i) for i in range(sample_count)]) if sample_count else np.zeros(0, SAMPLE_DTYPE)
+    frames = np.concatenate([golden_frame(f) for f in range(frame_count)]) if frame_count else np.zeros(0, BODY_DTYPE)
+    return Session(golden_metadata(), samples, frames)
+
+
+def write_golden(directory: str) -> str:
+    import os
+    os.makedirs(directory, exist_ok=True)
+    path = os.path.join(directory, PYTHON_GOLDEN_NAME)
+    write_session(path, golden_session(), GOLDEN_SAMPLES_PER_CHUNK, GOLDEN_FRAMES_PER_CHUNK)
+    return path
+
+
+if __name__ == "__main__":
+    import argparse
+    import os
+    ap = argparse.ArgumentParser(description="Inspect a .egosession, or write the Python golden session file.")
+    ap.add_argument("path", nargs="?", help="session file to inspect")
+    ap.add_argument("--write-golden", action="store_true", help="write Tests/Golden/session/" + PYTHON_GOLDEN_NAME)
+    a = ap.parse_args()
+    if a.write_golden:
+        from .golden_format import GOLDEN_DIR
+        print(write_golden(os.path.join(GOLDEN_DIR, "session")))
+    if a.path:
+        r = read_session(a.path)
+        m = r.session.metadata
+        print(f"{a.path}: version 1.{r.minor_version}, {len(r.chunks)} intact chunks, {len(r.session.samples)} samples, "
+              f"{r.session.frame_count} body frames, devices {[d.name for d in m.devices]}, height {m.user_height:.3f} m, tags {m.tags}")
+        for d in r.damage:
+            print("  damage:", d)

@@ -1,0 +1,200 @@
+"""Session format (Documentation~/session-format.md): CRC, round trips, damage findings, cross-language goldens."""
+import os
+import struct
+import zlib
+
+import numpy as np
+import pytest
+
+from egomdm_train import session as S
+from egomdm_train.golden_format import GOLDEN_DIR
+
+SESSION_GOLDEN = os.path.join(GOLDEN_DIR, "session")
+
+
+def _clean():
+    data = S.to_bytes(S.golden_session(), S.GOLDEN_SAMPLES_PER_CHUNK, S.GOLDEN_FRAMES_PER_CHUNK)
+    r = S.read_bytes(data)
+    assert r.is_clean
+    return data, r
+
+
+def _assert_sessions_equal(a: S.Session, b: S.Session):
+    ma, mb = a.metadata, b.metadata
+    assert (ma.creation_time_unix, ma.user_height, ma.body_frame_rate, ma.model_hash, ma.tags) == \
+           (mb.creation_time_unix, mb.user_height, mb.body_frame_rate, mb.model_hash, mb.tags)
+    assert [(d.name, d.nominal_rate) for d in ma.devices] == [(d.name, d.nominal_rate) for d in mb.devices]
+    assert (ma.rest_offsets is None) == (mb.rest_offsets is None)
+    if ma.rest_offsets is not None:
+        assert ma.rest_offsets.tobytes() == mb.rest_offsets.tobytes()
+    assert a.samples.tobytes() == b.samples.tobytes()
+    assert a.frames.tobytes() == b.frames.tobytes()
+
+
+def test_crc_check_value_and_table_matches_zlib():
+    assert S.crc32_table_driven(b"123456789") == 0xCBF43926
+    assert S.crc32(b"123456789") == 0xCBF43926
+    rng = np.random.default_rng(3)
+    for n in (0, 1, 7, 64, 1000):
+        data = rng.integers(0, 256, n, dtype=np.uint8).tobytes()
+        assert S.crc32_table_driven(data) == zlib.crc32(data)
+
+
+def test_round_trip_is_exact():
+    s = S.golden_session(50, 7)
+    r = S.read_bytes(S.to_bytes(s, 8, 3))
+    assert r.is_clean, r.damage
+    _assert_sessions_equal(s, r.session)
+    t, pos, rot, tracked = r.session.device_stream(1)
+    assert len(t) == 17 and np.all(np.diff(t) > 0) and tracked.dtype == bool
+
+
+def test_canonical_layout():
+    data, r = _clean()
+    assert [c.type for c in r.chunks] == [b"META", b"DEVS", b"DEVS", b"DEVS", b"BODY", b"BODY", b"END "]
+    assert [c.sequence for c in r.chunks] == list(range(7))
+    assert r.chunks[1].payload_length == 6 + 4 * 38 and r.chunks[5].payload_length == 6 + 636
+    assert data[:12] == b"EGOSESS\x00\x01\x00\x00\x00"
+
+
+def test_python_golden_is_current_and_clean():
+    path = os.path.join(SESSION_GOLDEN, S.PYTHON_GOLDEN_NAME)
+    with open(path, "rb") as f:
+        committed = f.read()
+    assert committed == S.to_bytes(S.golden_session(), S.GOLDEN_SAMPLES_PER_CHUNK, S.GOLDEN_FRAMES_PER_CHUNK)
+
+
+def test_reads_the_csharp_written_crashed_recording():
+    """Written by SessionTestData.CrashedLiveRecording (C#): interleaved live chunks, END cut by a 'crash'."""
+    path = os.path.join(SESSION_GOLDEN, S.CSHARP_LIVE_NAME)
+    with open(path, "rb") as f:
+        data = f.read()
+    r = S.read_bytes(data)
+    assert r.kinds() == ["TruncatedChunk", "MissingEnd"]
+    assert r.damage[0].sequence == 6 and r.damage[0].offset == len(data) - 18 and r.damage[0].length == 18
+    assert [c.type for c in r.chunks] == [b"META", b"DEVS", b"BODY", b"DEVS", b"DEVS", b"BODY"]
+    expected = S.golden_session(12, 4)
+    _assert_sessions_equal(expected, r.session)
+    # Re-writing what was recovered gives the canonical file of the same content, byte for byte.
+    assert S.to_bytes(r.session, 4, 2) == S.to_bytes(expected, 4, 2)
+
+
+def test_truncation_inside_a_chunk():
+    data, clean = _clean()
+    third = clean.chunks[3]
+    r = S.read_bytes(data[:third.offset + 30])
+    assert r.kinds() == ["TruncatedChunk", "MissingEnd"]
+    d = r.damage[0]
+    assert (d.offset, d.length, d.sequence) == (third.offset, 30, 3) and "DEVS #3" in d.message
+    assert r.session.samples.tobytes() == S.golden_session().samples[:8].tobytes()
+
+
+def test_flipped_bit_loses_one_chunk_only():
+    data, clean = _clean()
+    second = clean.chunks[2]
+    b = bytearray(data)
+    b[second.offset + 16 + 6 + 40] ^= 0x10
+    r = S.read_bytes(bytes(b))
+    assert r.kinds() == ["CrcMismatch", "CountMismatch"]
+    assert (r.damage[0].offset, r.damage[0].length, r.damage[0].sequence) == (second.offset, 20 + second.payload_length, 2)
+    keep = S.golden_session().samples[[0, 1, 2, 3, 8, 9]]
+    assert r.session.samples.tobytes() == keep.tobytes() and r.session.frame_count == 3
+
+
+def test_garbage_and_lost_metadata():
+    data, clean = _clean()
+    at = clean.chunks[2].offset
+    r = S.read_bytes(data[:at] + bytes(range(0xA0, 0xAD)) + data[at:])
+    assert r.kinds() == ["BadSync"] and (r.damage[0].offset, r.damage[0].length) == (at, 13)
+    b = bytearray(data)
+    b[clean.chunks[0].offset + 20] ^= 1
+    r = S.read_bytes(bytes(b))
+    assert r.kinds() == ["CrcMismatch", "MissingMetadata"]
+    assert [d.name for d in r.session.metadata.devices] == ["head", "left", "right"]
+    assert r.session.metadata.rest_offsets is None and len(r.session.samples) == 10
+
+
+def test_non_finite_values_fall_back():
+    s = S.golden_session(4, 2)
+    s.samples["pos"][0, 0] = np.nan
+    s.samples["rot"][1, 1] = np.inf
+    s.samples["t"][2] = np.nan
+    s.frames["joints"][1, 5, 1] = np.nan
+    r = S.read_bytes(S.to_bytes(s))
+    assert r.kinds() == ["InvalidValues", "InvalidValues"]
+    out = r.session.samples
+    assert len(out) == 3 and out["flags"][0] == 0 and np.all(out["pos"][0] == 0)
+    assert np.all(out["rot"][1] == [0, 0, 0, 1]) and r.session.frame_count == 1
+    assert np.isfinite(out["pos"]).all() and np.isfinite(out["rot"]).all()
+
+
+def test_unknown_chunk_skipped_and_versions():
+    data, clean = _clean()
+    parts = [data[:clean.chunks[1].offset], S.chunk(b"XTRA", 1, b"\x01\x02\x03")]
+    for c in clean.chunks[1:]:
+        payload = data[c.offset + 16:c.offset + 16 + c.payload_length]
+        parts.append(S.chunk(c.type, c.sequence + 1, payload))
+    r = S.read_bytes(b"".join(parts))
+    assert r.is_clean and r.skipped_unknown_chunks == 1
+    _assert_sessions_equal(clean.session, r.session)
+
+    newer = bytearray(data)
+    newer[10] = 3
+    newer[12:16] = struct.pack("<I", S.crc32(bytes(newer[:12])))
+    assert S.read_bytes(bytes(newer)).minor_version == 3
+    major = bytearray(newer)
+    major[8] = 2
+    major[12:16] = struct.pack("<I", S.crc32(bytes(major[:12])))
+    with pytest.raises(S.SessionFormatError, match="2.3"):
+        S.read_bytes(bytes(major))
+    with pytest.raises(S.SessionFormatError, match="not an .egosession"):
+        S.read_bytes(b"HIERARCHY\nROOT Hips")
+
+
+def test_seeded_fuzz_recovers_untouched_chunks():
+    s = S.golden_session(60, 9)
+    data = S.to_bytes(s, 7, 2)
+    clean = S.read_bytes(data)
+    spans, first_s, first_f = [], 0, 0
+    for c in clean.chunks:
+        n = (c.payload_length - 6) // (38 if c.type == b"DEVS" else 636) if c.type in (b"DEVS", b"BODY") else 0
+        spans.append((c.offset, c.offset + 20 + c.payload_length, c.type, first_s if c.type == b"DEVS" else first_f, n))
+        first_s += n if c.type == b"DEVS" else 0
+        first_f += n if c.type == b"BODY" else 0
+    rng = np.random.default_rng(20261213)
+    for case in range(400):
+        mode = case % 3
+        b = bytearray(data)
+        if mode == 0:
+            cut = int(rng.integers(0, len(data)))
+            b, touched = b[:cut], None
+        elif mode == 1:
+            bits = rng.integers(0, len(data) * 8, int(rng.integers(1, 4)))
+            for bit in bits:
+                b[bit >> 3] ^= 1 << (bit & 7)
+            touched = set(int(x) >> 3 for x in bits)
+        else:
+            n = int(rng.integers(1, 65))
+            at = int(rng.integers(0, len(data) - n))
+            b[at:at + n] = rng.integers(0, 256, n, dtype=np.uint8).tobytes()
+            touched = set(range(at, at + n))
+        if touched is not None:  # a flip undone by a second one, or a byte overwritten by itself, is no damage
+            touched = {i for i in range(len(data)) if b[i] != data[i]}
+        try:
+            r = S.read_bytes(bytes(b))
+        except S.SessionFormatError:
+            assert len(b) < 8 or bytes(b[:8]) != data[:8]
+            continue
+        assert r.is_clean == (bytes(b) == data)
+        got = {c.offset for c in r.chunks}
+        want_samples, want_frames = [], 0
+        for start, end, type_, first, n in spans:
+            intact = end <= len(b) if touched is None else not any(start <= t < end for t in touched)
+            if intact:
+                assert start in got, (case, start)
+                if type_ == b"DEVS":
+                    want_samples.extend(range(first, first + n))
+                elif type_ == b"BODY":
+                    want_frames += n
+        assert r.session.samples.tobytes() == s.samples[want_samples].tobytes(), case
+        assert r.session.frame_count == want_frames
