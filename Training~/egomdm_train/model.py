@@ -24,7 +24,9 @@ LEFT_POS = slice(33, 39)
 RIGHT_POS = slice(39, 45)
 MASK = slice(45, 47)
 BODY = slice(47, 69)
-STD_FLOOR = 1e-3
+COND_STD_FLOOR = 1e-2  # e.g. the head's canonical x/z are ~0 in training: runtime rounding must not blow up
+X_STD_FLOOR = 1e-3
+COND_CLAMP = 8.0       # normalised inputs beyond this are outliers; clamping keeps the recurrent state sane
 
 
 def gru_step(x: torch.Tensor, h: torch.Tensor, w_ih: torch.Tensor, w_hh: torch.Tensor,
@@ -102,7 +104,7 @@ class EgoMDM(nn.Module):
 
     def gru_inputs(self, cond: torch.Tensor, noise: torch.Tensor | None = None) -> torch.Tensor:
         """Raw (masked) cond [..., 69] -> the GRU's input [..., gru_in]."""
-        c = (cond - self.cond_mean) / self.cond_std
+        c = torch.clamp((cond - self.cond_mean) / self.cond_std, -COND_CLAMP, COND_CLAMP)
         if noise is not None:
             c = c + noise
         m = cond[..., MASK]
@@ -190,14 +192,19 @@ def normalisation_stats(cond: np.ndarray, x: np.ndarray) -> Tuple[np.ndarray, ..
     The mask flags keep mean 0 / std 1 so the graph multiplies by the raw 0/1 flag; a near-constant
     signal gets a std floor so it cannot blow up the normalised input.
     """
-    def stats(a):
-        a64 = a.astype(np.float64, copy=False)
-        mean = a64.mean(axis=0)
-        std = np.sqrt(np.maximum((a64 * a64).mean(axis=0) - mean * mean, 0.0))
-        return mean, np.maximum(std, STD_FLOOR)
+    def stats(a, floor):
+        mean = np.zeros(a.shape[1])
+        sq = np.zeros(a.shape[1])
+        for s in range(0, a.shape[0], 200_000):  # float64 accumulation without a float64 copy of everything
+            chunk = a[s:s + 200_000].astype(np.float64)
+            mean += chunk.sum(axis=0)
+            sq += (chunk * chunk).sum(axis=0)
+        mean /= max(a.shape[0], 1)
+        std = np.sqrt(np.maximum(sq / max(a.shape[0], 1) - mean * mean, 0.0))
+        return mean, np.maximum(std, floor)
 
-    cm, cs = stats(cond)
+    cm, cs = stats(cond, COND_STD_FLOOR)
     cm[MASK] = 0.0
     cs[MASK] = 1.0
-    xm, xs = stats(x)
+    xm, xs = stats(x, X_STD_FLOOR)
     return (cm.astype(np.float32), cs.astype(np.float32), xm.astype(np.float32), xs.astype(np.float32))

@@ -49,6 +49,10 @@ def run_onnx(model: onnx.ModelProto, feeds: dict) -> dict:
             y = 1.0 / (1.0 + np.exp(-x[0]))
         elif op in ("Tanh", "Sin", "Cos", "Sqrt", "Exp"):
             y = getattr(np, op.lower())(x[0])
+        elif op == "Clip":
+            lo = x[1] if len(x) > 1 and x[1] is not None else -np.inf
+            hi = x[2] if len(x) > 2 and x[2] is not None else np.inf
+            y = np.clip(x[0], lo, hi)
         elif op == "Identity":
             y = x[0]
         elif op == "Shape":
@@ -125,6 +129,7 @@ def test_exported_graphs_compute_what_torch_computes(exported):
     rng = np.random.default_rng(0)
     cond = rng.normal(size=(3, 69)).astype(np.float32)
     cond[:, 45:47] = [[1, 1], [0, 1], [1, 0]]
+    cond[2, 5] = 50.0  # beyond the clamp
     h = rng.uniform(-0.5, 0.5, (3, 24)).astype(np.float32)
     x_t = rng.normal(size=(3, 125)).astype(np.float32)
     t = np.array([[0.0], [399.0], [999.0]], np.float32)

@@ -52,6 +52,21 @@ def test_encoder_step_by_step_equals_the_window_encoder():
     torch.testing.assert_close(h[0], h_last[0], rtol=0, atol=1e-5)
 
 
+def test_outlier_inputs_are_clamped_not_propagated():
+    m = _model()
+    cond = _cond(1)
+    far = cond.copy()
+    far[0, 0] = 1e6
+    farther = cond.copy()
+    farther[0, 0] = 1e9
+    h = torch.zeros(1, m.hidden)
+    with torch.no_grad():
+        a = m.encoder_step(torch.from_numpy(far), h)
+        b = m.encoder_step(torch.from_numpy(farther), h)
+    torch.testing.assert_close(a[0], b[0], rtol=0, atol=0)
+    assert torch.isfinite(a[0]).all() and float(a[1].abs().max()) <= 1.0
+
+
 def test_a_masked_controller_position_has_no_influence():
     m = _model()
     cond = _cond(1)
@@ -83,7 +98,7 @@ def test_normalisation_stats_keep_mask_flags_raw_and_floor_std():
     x = rng.normal(size=(5000, 125)).astype(np.float32)
     cm, cs, xm, xs = normalisation_stats(cond, x)
     assert np.all(cm[45:47] == 0) and np.all(cs[45:47] == 1)
-    assert cs[50] == pytest.approx(1e-3) and cm[50] == pytest.approx(1.7)
+    assert cs[50] == pytest.approx(1e-2) and cm[50] == pytest.approx(1.7)
     np.testing.assert_allclose(cs[0], 3.0, rtol=0.05)
     np.testing.assert_allclose(xm, x.mean(0), atol=1e-5)
 
