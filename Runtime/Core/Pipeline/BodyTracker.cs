@@ -1,0 +1,305 @@
+using System;
+using System.Diagnostics;
+
+namespace EgoMDM.Core
+{
+    /// <summary>
+    /// The per-frame full-body pipeline of one avatar: device samples in (any rate, any arrival order across
+    /// devices), a <see cref="BodyPose"/> out at every 60 Hz tick (signals -> recurrent step -> K DDIM steps ->
+    /// decode -> analytical limb IK), interpolated between ticks for the display rate by <see cref="Sample"/>.
+    /// Everything is allocated in the constructor; <see cref="AddSample"/>, <see cref="Update"/> and
+    /// <see cref="Sample"/> allocate nothing. Not thread-safe: one tracker per avatar.
+    /// <para>Bad input, each with a fixed behaviour (counted in <see cref="Counters"/>):
+    /// a sample with a NaN or infinite value is dropped and its device is untracked at the next tick;
+    /// a zero quaternion is replaced by the device's previous rotation (identity before any);
+    /// a timestamp that repeats or goes back for its device is dropped;
+    /// a controller with no sample for <see cref="BodyTrackerSettings.deviceTimeout"/> is untracked;
+    /// an untracked, invalid or vanished head holds the last pose (velocities restart when it returns);
+    /// a head jump over <see cref="BodyTrackerSettings.teleportDistance"/> between two samples is a teleport:
+    /// the recurrent state resets to zeros and velocities restart at zero;
+    /// falling more than <see cref="BodyTrackerSettings.maxCatchUpTicks"/> behind skips to the newest tick.
+    /// A model whose sizes do not match is refused by the constructor (ArgumentException).</para>
+    /// </summary>
+    public sealed class BodyTracker
+    {
+        const int DeviceCount = DevicePose.DeviceCount;
+
+        readonly MotionSampler _sampler;
+        readonly DeviceResampler _resampler = new DeviceResampler();
+        readonly float[] _cond = new float[ConditionLayout.Size];
+        readonly float[] _sample = new float[SampleLayout.Size];
+        readonly float[] _bodyFeatures = new float[BodyShape.ConditionFeatureCount];
+        readonly double[] _lastTimestamp = new double[DeviceCount];
+        readonly Quat[] _lastRotation = new Quat[DeviceCount];
+        readonly Vec3[] _lastPosition = new Vec3[DeviceCount];
+        readonly bool[] _hasSample = new bool[DeviceCount];
+        readonly bool[] _invalidNextTick = new bool[DeviceCount];
+
+        BodyTrackerSettings _settings;
+        SignalBuilder _signals;
+        TickClock _clock;
+        bool _clockStarted, _originFixed;
+        bool _headLost;
+        bool _teleportPending;
+        double _teleportAfter;
+
+        BodyPose _previousPose, _currentPose;
+        double _previousTime, _currentTime;
+        int _poseCount;
+
+        TrackerCounters _counters;
+        TickTimings _timings;
+
+        public BodyTracker(IRecurrentEncoder encoder, IDenoiser denoiser, MotionModelInfo info, in BodyTrackerSettings settings)
+        {
+            int steps = settings.samplingSteps > 0 ? settings.samplingSteps : (info != null ? info.DefaultSamplingSteps : 5);
+            _sampler = new MotionSampler(encoder, denoiser, info, steps, settings.noiseSeed);
+            _settings = settings;
+            if (!(_settings.teleportDistance > 0f)) _settings.teleportDistance = BodyTrackerSettings.DefaultTeleportDistance;
+            if (!(_settings.deviceTimeout > 0.0)) _settings.deviceTimeout = BodyTrackerSettings.DefaultDeviceTimeout;
+            if (_settings.maxCatchUpTicks < 1) _settings.maxCatchUpTicks = BodyTrackerSettings.DefaultMaxCatchUpTicks;
+            SetShape(settings.shape);
+            ResetInputs();
+        }
+
+        public ref readonly BodyTrackerSettings Settings => ref _settings;
+        public TrackerCounters Counters => _counters;
+        public TickTimings LastTimings => _timings;
+        public MotionSampler Sampler => _sampler;
+
+        /// <summary>Whether at least one tick has produced a pose.</summary>
+        public bool HasPose => _poseCount > 0;
+        /// <summary>The newest tick's pose (rest pose at the origin before the first tick).</summary>
+        public ref readonly BodyPose CurrentPose => ref _currentPose;
+        /// <summary>Time of the newest tick (NaN before the first).</summary>
+        public double CurrentTime => _poseCount > 0 ? _currentTime : double.NaN;
+        /// <summary>Time of the next tick to run (NaN until the first head sample fixes the clock).</summary>
+        public double NextTickTime => _clockStarted ? _clock.NextTime : double.NaN;
+        /// <summary>The last tick's de-normalised sample (125 floats).</summary>
+        public ReadOnlySpan<float> LastSample => _sample;
+        /// <summary>The last tick's condition vector (69 floats).</summary>
+        public ReadOnlySpan<float> LastCondition => _cond;
+
+        public int SamplingSteps
+        {
+            get => _sampler.SamplingSteps;
+            set => _sampler.SamplingSteps = value;
+        }
+
+        /// <summary>Changes the user's body (condition features, decoding); invalid shapes become the default.</summary>
+        public void SetShape(in BodyShape shape)
+        {
+            _settings.shape = shape.IsValid ? shape : BodyShape.Default;
+            _settings.shape.WriteConditionFeatures(_bodyFeatures);
+            if (_poseCount == 0) _currentPose = BodyPose.Rest(_settings.shape, Vec3.Zero);
+        }
+
+        public void SetIk(in IkSettings ik) => _settings.ik = ik;
+
+        /// <summary>
+        /// Ticks at <c>origin + k/60</c>. Without a call the first head sample's time is the origin; sessions with
+        /// ground truth pass its first frame time so ticks and truth frames coincide.
+        /// </summary>
+        public void SetTickOrigin(double origin)
+        {
+            _clock = new TickClock(origin);
+            _clockStarted = true;
+            _originFixed = true;
+        }
+
+        /// <summary>A new session: recurrent state, noise stream, device history, poses and counters.</summary>
+        public void Reset()
+        {
+            _sampler.Restart();
+            ResetInputs();
+            _counters = default;
+            _timings = default;
+            _poseCount = 0;
+            _currentPose = BodyPose.Rest(_settings.shape, Vec3.Zero);
+            _previousPose = _currentPose;
+            if (!_originFixed) _clockStarted = false;
+            else _clock.nextIndex = 0;
+        }
+
+        void ResetInputs()
+        {
+            _resampler.Clear();
+            _signals.Reset();
+            for (int d = 0; d < DeviceCount; d++)
+            {
+                _lastTimestamp[d] = double.NegativeInfinity;
+                _lastRotation[d] = Quat.Identity;
+                _lastPosition[d] = Vec3.Zero;
+                _hasSample[d] = false;
+                _invalidNextTick[d] = false;
+            }
+            _headLost = false;
+            _teleportPending = false;
+        }
+
+        /// <summary>Adds one device sample; returns false when it was dropped (see the class remarks).</summary>
+        public bool AddSample(Device device, in DevicePose sample)
+        {
+            int d = (int)device;
+            if (d < 0 || d >= DeviceCount) return false;
+            if (!IsFinite(sample.timestamp) || !sample.position.IsFinite || !sample.rotation.IsFinite)
+            {
+                _counters.droppedNonFinite++;
+                _invalidNextTick[d] = true;
+                return false;
+            }
+            if (sample.timestamp <= _lastTimestamp[d])
+            {
+                _counters.droppedOutOfOrder++;
+                return false;
+            }
+            DevicePose s = sample;
+            if (!(s.rotation.LengthSquared > 1e-12f))
+            {
+                _counters.zeroRotations++;
+                s.rotation = _lastRotation[d];
+            }
+            else s.rotation = Quat.NormalizeSafe(s.rotation);
+
+            if (d == (int)Device.Head && s.isTracked)
+            {
+                if (_hasSample[d] && Vec3.Distance(s.position, _lastPosition[d]) > _settings.teleportDistance)
+                {
+                    // The ticks after the last pre-jump sample belong to the new place.
+                    _teleportPending = true;
+                    _teleportAfter = _lastTimestamp[d];
+                }
+                _lastPosition[d] = s.position;
+                _hasSample[d] = true;
+                if (!_clockStarted)
+                {
+                    _clock = new TickClock(s.timestamp);
+                    _clockStarted = true;
+                }
+            }
+            _lastTimestamp[d] = s.timestamp;
+            _lastRotation[d] = s.rotation;
+            _resampler.Add(device, s);
+            _counters.acceptedSamples++;
+            return true;
+        }
+
+        /// <summary>
+        /// Runs every tick due at or before <paramref name="now"/> (normally the time of the newest samples);
+        /// returns how many ran. No tick runs before the first tracked head sample.
+        /// </summary>
+        public int Update(double now)
+        {
+            if (!_clockStarted || !IsFinite(now)) return 0;
+            long due = DueTicks(now);
+            if (due > _settings.maxCatchUpTicks)
+            {
+                long skip = due - 1;
+                _clock.nextIndex += skip;
+                _counters.skippedTicks += skip;
+                _signals.Reset();
+            }
+            int ran = 0;
+            while (_clock.TryAdvance(now, out double t))
+            {
+                RunTick(t);
+                ran++;
+            }
+            return ran;
+        }
+
+        long DueTicks(double now)
+        {
+            double first = _clock.NextTime;
+            if (!(now >= first)) return 0;
+            return (long)System.Math.Floor((now - _clock.origin) * TickClock.Rate + 1e-9) - _clock.nextIndex + 1;
+        }
+
+        void RunTick(double t)
+        {
+            long t0 = Stopwatch.GetTimestamp();
+            _counters.ticks++;
+            _resampler.SampleAll(t, out DevicePose head, out DevicePose left, out DevicePose right);
+            bool headOk = head.isTracked && Present(0, t) && !_invalidNextTick[0];
+            left.isTracked = left.isTracked && Present(1, t) && !_invalidNextTick[1];
+            right.isTracked = right.isTracked && Present(2, t) && !_invalidNextTick[2];
+            for (int d = 0; d < DeviceCount; d++) _invalidNextTick[d] = false;
+
+            if (!headOk)
+            {
+                // Without the head there is no canonical frame: hold the pose rather than guess one.
+                _counters.heldTicks++;
+                _headLost = true;
+                PushPose(_currentPose, t);
+                _timings = new TickTimings { signals = Stopwatch.GetTimestamp() - t0 };
+                return;
+            }
+            if (_headLost)
+            {
+                _headLost = false;
+                _signals.Reset();
+            }
+            if (_teleportPending && t > _teleportAfter)
+            {
+                _teleportPending = false;
+                _counters.teleports++;
+                _sampler.ResetState();
+                _signals.Reset();
+            }
+            _signals.Build(head, left, right, _bodyFeatures, _cond, out CanonicalFrame frame);
+            long t1 = Stopwatch.GetTimestamp();
+
+            _sampler.Step(_cond, _sample);
+            long t2 = Stopwatch.GetTimestamp();
+
+            BodyPose pose = default;
+            PoseDecoder.Decode(_sample, frame, left, right, _settings.shape, _settings.ik, ref pose);
+            PushPose(pose, t);
+            long t3 = Stopwatch.GetTimestamp();
+            _timings = new TickTimings
+            {
+                signals = t1 - t0,
+                encoder = _sampler.LastEncoderTicks,
+                denoiser = _sampler.LastDenoiserTicks,
+                decode = t3 - t2,
+            };
+        }
+
+        bool Present(int d, double t) =>
+            _resampler.Count((Device)d) > 0 && _resampler.NewestTime((Device)d) >= t - _settings.deviceTimeout;
+
+        void PushPose(in BodyPose pose, double t)
+        {
+            _previousPose = _poseCount > 0 ? _currentPose : pose;
+            _previousTime = _poseCount > 0 ? _currentTime : t;
+            _currentPose = pose;
+            _currentTime = t;
+            _poseCount++;
+        }
+
+        /// <summary>
+        /// The pose at a display time between the last two ticks: root lerped, local rotations slerped, positions by
+        /// FK (bones keep their lengths). Before the previous tick it is that tick's pose, after the newest the
+        /// newest's (no extrapolation); render one tick behind for smooth motion. False (pose untouched) before
+        /// the first tick.
+        /// </summary>
+        public bool Sample(double time, ref BodyPose pose)
+        {
+            if (_poseCount == 0) return false;
+            double span = _currentTime - _previousTime;
+            if (_poseCount == 1 || !(span > 0.0) || !(time < _currentTime)) { pose = _currentPose; return true; }
+            if (!(time > _previousTime)) { pose = _previousPose; return true; }
+            float a = (float)((time - _previousTime) / span);
+            Span<Quat> local = stackalloc Quat[Skeleton.JointCount];
+            for (int j = 0; j < Skeleton.JointCount; j++)
+                local[j] = Quat.Slerp(_previousPose.Local(j), _currentPose.Local(j), a);
+            Vec3 root = Vec3.Lerp(_previousPose.rootPosition, _currentPose.rootPosition, a);
+            pose.SetFromLocal(_settings.shape, root, local);
+            for (int c = 0; c < SampleLayout.ContactCount; c++)
+                pose.SetContact(c, _previousPose.Contact(c) + (_currentPose.Contact(c) - _previousPose.Contact(c)) * a);
+            return true;
+        }
+
+        static bool IsFinite(double v) => !double.IsNaN(v) && !double.IsInfinity(v);
+    }
+}

@@ -1,0 +1,23 @@
+using System;
+
+namespace EgoMDM.Core
+{
+    /// <summary>What a <see cref="BodyTracker"/> did with its input, for diagnostics and tests.</summary>
+    [Serializable]
+    public struct TrackerCounters
+    {
+        public long ticks;
+        public long acceptedSamples;
+        /// <summary>Samples with a NaN or infinite position, rotation or timestamp (dropped).</summary>
+        public long droppedNonFinite;
+        /// <summary>Samples whose timestamp repeats or goes back for their device (dropped).</summary>
+        public long droppedOutOfOrder;
+        /// <summary>Samples with a zero quaternion (kept, with the device's previous rotation).</summary>
+        public long zeroRotations;
+        public long teleports;
+        /// <summary>Ticks at which the head was untracked or gone, so the last pose was held.</summary>
+        public long heldTicks;
+        /// <summary>Ticks skipped after falling more than maxCatchUpTicks behind.</summary>
+        public long skippedTicks;
+    }
+}
