@@ -28,7 +28,7 @@ from .diffusion import T
 from .golden_format import GOLDEN_DIR
 from .model import COND_DIM, X_DIM, DenoiserGraph, EgoMDM, EncoderStepGraph, count_parameters
 from .opcheck import check_model, op_histogram
-from .sampling import DEFAULT_STEPS, model_from_checkpoint, resolve_checkpoint
+from .sampling import DEFAULT_STEPS, load_checkpoint, model_from_checkpoint, resolve_checkpoint
 
 OPSET = 15
 FORMAT_VERSION = "1.0"
@@ -153,7 +153,10 @@ def export_model(model: EgoMDM, out_dir: str, info: Optional[Dict] = None) -> Di
     with open(os.path.join(out_dir, MANIFEST_FILE), "w", encoding="utf-8", newline="\n") as f:
         json.dump(manifest, f, indent=1)
         f.write("\n")
-    manifest["ort_max_abs_diff"] = _compare_onnxruntime(enc_path, den_path, model)
+    diff = _compare_onnxruntime(enc_path, den_path, model)
+    if diff is not None and diff > 1e-4:
+        raise RuntimeError(f"onnxruntime and torch differ by {diff:.2e} (> 1e-4): the exported graphs are wrong")
+    manifest["ort_max_abs_diff"] = diff
     return manifest
 
 
@@ -203,7 +206,7 @@ def main(argv=None) -> int:
         info = {"run": None, "note": "untrained random weights"}
     else:
         ckpt_path = resolve_checkpoint(resolve_path(a.run))
-        ckpt = torch.load(ckpt_path, map_location="cpu")
+        ckpt = load_checkpoint(ckpt_path)
         model = model_from_checkpoint(ckpt)
         info = {"run": os.path.basename(os.path.dirname(ckpt_path)), "checkpoint": os.path.basename(ckpt_path),
                 "steps": ckpt.get("step"), "elapsed_min": round(ckpt.get("elapsed_s", 0.0) / 60, 1),

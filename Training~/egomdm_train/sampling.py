@@ -66,6 +66,15 @@ def frame_noise(seed: int, frames: int) -> np.ndarray:
     return pcg32_gaussians(seed, frames * X_DIM).astype(np.float32).reshape(frames, X_DIM)
 
 
+def load_checkpoint(path: str) -> dict:
+    """torch.load of our own checkpoints (torch 2.6+ defaults to weights_only, which refuses the optimizer
+    state's plain Python values)."""
+    import inspect
+    if "weights_only" in inspect.signature(torch.load).parameters:
+        return torch.load(path, map_location="cpu", weights_only=False)
+    return torch.load(path, map_location="cpu")
+
+
 def model_from_checkpoint(ckpt: dict) -> EgoMDM:
     cfg = config_from_dict(ckpt["config"])
     model = EgoMDM(cfg.model)
@@ -88,7 +97,7 @@ def resolve_checkpoint(path: str) -> str:
 
 
 def load_model(path: str) -> EgoMDM:
-    ckpt = torch.load(resolve_checkpoint(path), map_location="cpu")
+    ckpt = load_checkpoint(resolve_checkpoint(path))
     return model_from_checkpoint(ckpt)
 
 

@@ -24,6 +24,7 @@ from .diffusion import T, Schedule, ddim_sample
 from .model import COND_DIM, MASK, X_DIM, EgoMDM, count_parameters, normalisation_stats, parameter_split
 from .masking import apply_mask, mask_sequence, mask_window
 from .rng import Pcg32
+from .sampling import load_checkpoint
 
 SPLIT_TRAIN, SPLIT_HELDOUT, SPLIT_VAL = 0, 1, 2
 
@@ -270,7 +271,7 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     step, epoch, cursor, elapsed_before, best = 0, 0, 0, 0.0, float("inf")
     if resume and os.path.isfile(last_path):
-        ck = torch.load(last_path, map_location="cpu")
+        ck = load_checkpoint(last_path)
         model.load_state_dict(ck["model"])
         opt.load_state_dict(ck["optimizer"])
         step, epoch, cursor = ck["step"], ck["epoch"], ck["cursor"]

@@ -191,3 +191,17 @@ def test_regression_model_exports(tmp_path):
     g = read_golden(write_model_golden(m, str(tmp_path)))
     x = predict_sequence(m, np.stack([g[f"seq_cond_{i}"] for i in range(10)]).astype(np.float32), 5, 7)
     np.testing.assert_allclose(np.stack([g[f"seq_x_{i}"] for i in range(10)]), x, atol=2e-5)
+
+
+def test_export_command_from_a_trained_run(tmp_path):
+    from egomdm_train.config import load_config, resolve_path
+    from egomdm_train.export import main
+    from egomdm_train.train import synthetic_data, train
+    cfg = load_config(resolve_path("Training~/configs/tiny.json"))
+    train(cfg, synthetic_data(clips=6, seed=0, min_len=40, max_len=60), str(tmp_path / "run"), max_steps=3, quiet=True)
+    assert main(["--run", str(tmp_path / "run"), "--out", str(tmp_path / "models"), "--golden", str(tmp_path / "golden")]) == 0
+    with open(tmp_path / "models" / "egomdm.json", encoding="utf-8") as f:
+        js = json.load(f)
+    assert js["training"]["steps"] == 3 and js["training"]["checkpoint"] in ("best.pt", "last.pt")
+    for name in ("schedule.txt", "model.txt"):
+        assert os.path.isfile(tmp_path / "golden" / name)
