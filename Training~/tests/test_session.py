@@ -198,3 +198,113 @@ def test_seeded_fuzz_recovers_untouched_chunks():
                     want_frames += n
         assert r.session.samples.tobytes() == s.samples[want_samples].tobytes(), case
         assert r.session.frame_count == want_frames
+
+
+# ------------------------------------------------------------------------------------------ make_sessions
+
+from egomdm_train import body, make_sessions  # noqa: E402
+from egomdm_train import rotations as R  # noqa: E402
+
+
+def _synthetic_cache(lengths=(90, 50, 70), splits=(1, 0, 1)):
+    """The dataset cache's layout with a simple moving body (real FK, so joints agree with rotations)."""
+    offsets = body.default_offsets()
+    arrays = {k: [] for k in ("devices", "joints", "local_rot", "root")}
+    for n in lengths:
+        t = np.arange(n) / 60.0
+        local = R.identity((n, 22))
+        local[:, 18] = np.stack([0 * t, 0 * t, np.sin(t / 2), np.cos(t / 2)], axis=1)  # elbow bends about +Z
+        root = np.stack([0.3 * t, 0.9 + 0.01 * np.sin(5 * t), 0.1 * t], axis=1)
+        joints, glob = body.fk(offsets, root, local)
+        dev = np.concatenate([joints[:, [15, 20, 21]], glob[:, [15, 20, 21]]], axis=2)
+        arrays["devices"].append(dev)
+        arrays["joints"].append(joints)
+        arrays["local_rot"].append(local)
+        arrays["root"].append(root)
+    cache = {k: np.concatenate(v).astype(np.float32) for k, v in arrays.items()}
+    cache.update(
+        clip_start=np.cumsum((0,) + tuple(lengths[:-1])), clip_len=np.array(lengths), clip_split=np.array(splits, np.int8),
+        clip_body=np.stack([offsets] * len(lengths)).astype(np.float32),
+        clip_name=np.array(["dataset-2_walk_elderly_001", "salsa/01", "martial/05"]),
+        clip_dataset=np.array(["bandai", "cmu", "cmu"]), clip_style=np.array(["elderly", "salsa", "martial"]),
+        clip_action=np.array(["walk", "salsa", "martial"]), clip_variant=np.zeros(len(lengths), np.int32),
+        meta={"sources": {"bandai": {"licence": "CC BY-NC 4.0"}, "cmu": {"licence": "CMU"}}})
+    return cache
+
+
+def test_sessions_from_cache_carry_the_clip_exactly():
+    cache = _synthetic_cache()
+    made = list(make_sessions.sessions_from_cache(cache, split=1))
+    assert [stem for stem, _ in made] == ["dataset-2_walk_elderly_001", "martial_05"]
+    stem, s = made[1]
+    r = S.read_bytes(S.to_bytes(s))
+    assert r.is_clean
+    got = r.session
+    start = int(cache["clip_start"][2])
+    assert got.frame_count == 70 and len(got.samples) == 210
+    np.testing.assert_array_equal(got.frames["joints"], cache["joints"][start:start + 70])
+    np.testing.assert_array_equal(got.frames["local_rot"], cache["local_rot"][start:start + 70])
+    t, pos, rot, tracked = got.device_stream(1)
+    np.testing.assert_allclose(t, np.arange(70) / 60.0)
+    np.testing.assert_array_equal(pos, cache["devices"][start:start + 70, 1, :3])
+    assert tracked.all()
+    m = got.metadata
+    assert m.tag("clip") == "martial/05" and m.tag("licence") == "CMU" and m.tag("split") == "1"
+    assert abs(m.user_height - body.height(cache["clip_body"][2])) < 1e-6
+    np.testing.assert_array_equal(m.rest_offsets, cache["clip_body"][2])
+
+
+def test_cache_limits_and_named_clips():
+    cache = _synthetic_cache()
+    made = list(make_sessions.sessions_from_cache(cache, split=None, max_seconds=1.0, max_total_seconds=2.0))
+    assert [s.frame_count for _, s in made] == [60, 50, 10]
+    named = list(make_sessions.sessions_from_cache(cache, split=1, names=["salsa/01"], start_seconds=0.5))
+    assert len(named) == 1 and named[0][1].frame_count == 20 and named[0][1].metadata.tag("start_frame") == "30"
+
+
+def test_device_rate_resampling_hits_the_frames_it_crosses():
+    cache = _synthetic_cache()
+    dev = cache["devices"][:90].astype(np.float64)
+    rec = make_sessions.device_samples(dev, rate=30.0)
+    assert len(rec) == 3 * 45
+    head = rec[rec["device"] == 0]
+    np.testing.assert_allclose(head["t"], np.arange(45) / 30.0)
+    np.testing.assert_allclose(head["pos"], dev[::2, 0, :3], atol=1e-6)
+    q = rec[rec["device"] == 1]["rot"][1]
+    assert abs(abs(np.dot(q, dev[2, 1, 3:7])) - 1) < 1e-6
+    r72 = make_sessions.device_samples(dev, rate=72.0)
+    mid = r72[r72["device"] == 2]
+    assert np.all(np.diff(mid["t"]) > 0) and mid["t"][-1] <= 89 / 60.0 + 1e-9
+    np.testing.assert_allclose(np.linalg.norm(mid["rot"], axis=1), 1.0, atol=1e-6)
+
+
+def test_cli_writes_readable_files(tmp_path):
+    cache = _synthetic_cache()
+    path = tmp_path / "cache.npz"
+    np.savez(path, **{k: v for k, v in cache.items() if k != "meta"}, meta_json=np.array('{"sources": {}}'))
+    out = tmp_path / "sessions"
+    assert make_sessions.main(["--data", str(path), "--split", "heldout", "--out", str(out), "--max-seconds", "1"]) == 0
+    files = sorted(os.listdir(out))
+    assert files == ["dataset-2_walk_elderly_001.egosession", "martial_05.egosession"]
+    r = S.read_session(str(out / files[0]))
+    assert r.is_clean and r.session.frame_count == 60
+
+
+BANDAI = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "data", "mocap", "bandai", "data"))
+
+
+@pytest.mark.skipif(not os.path.isdir(BANDAI), reason="mocap not unpacked")
+def test_bvh_path_through_retargeting():
+    name = "dataset-2_wave-both-hands_youthful_001.bvh"
+    path = os.path.join(BANDAI, name)
+    if not os.path.exists(path):
+        pytest.skip(name + " missing")
+    (stem, s), = list(make_sessions.sessions_from_bvh([path], "bandai", max_seconds=0.5))
+    assert s.frame_count == 30 and len(s.samples) == 90
+    joints = s.frames["joints"].astype(np.float64)
+    fk, _ = body.fk(s.metadata.rest_offsets.astype(np.float64), s.frames["root"], s.frames["local_rot"])
+    np.testing.assert_allclose(fk, joints, atol=1e-4)
+    # The HMD sits near the head joint (eye offset of a few centimetres).
+    t, pos, rot, tracked = s.device_stream(0)
+    assert np.all(np.linalg.norm(pos - joints[:, 15], axis=1) < 0.2)
+    assert 1.0 < s.metadata.user_height < 2.2
