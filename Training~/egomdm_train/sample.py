@@ -208,8 +208,9 @@ def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[s
 
 def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_settings: IkSettings = None):
     """The C# ``PoseDecoder.Decode`` signature: canonical frames (origin [n,3], yaw [n]), controller poses
-    ctrl_pos [n,2,3], ctrl_rot [n,2,4] (left, right), masks [n,2]. Non-finite x entries are treated as 0
-    (documented fallback: the pose stays finite; zero rot6d blocks decode to identity)."""
+    ctrl_pos [n,2,3], ctrl_rot [n,2,4] (left, right), masks [n,2]. Fallbacks as in C#: non-finite x entries
+    count as 0 (zero rot6d blocks decode to identity); a controller with a non-finite pose counts as masked;
+    contacts are clamped to [0, 1]."""
     if ik_settings is None:
         ik_settings = IkSettings()
     x = np.nan_to_num(np.asarray(x, dtype=np.float64), nan=0.0, posinf=0.0, neginf=0.0)
@@ -240,7 +241,9 @@ def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_setti
             k = 0 if limb == B.LEFT_ARM else 1
             s = 103 + 3 * k
             ctrl_t = cpos[:, k] + R.rotate(crot[:, k], x[:, s:s + 3])
-            w = st.sanitized().target_weight * (masks[:, k] > 0.5)
+            ok = (masks[:, k] > 0.5) & np.all(np.isfinite(cpos[:, k]), axis=-1) & \
+                np.all(np.isfinite(np.asarray(ctrl_rot, dtype=np.float64).reshape(n, 2, 4)[:, k]), axis=-1)
+            w = st.sanitized().target_weight * ok
             child_t = np.where(w[:, None] > 0, child_t + w[:, None] * (ctrl_t - child_t), child_t)
             g_pole = R.rotate(glob[:, pa], np.array([0.0, 0.0, -1.0]))
         else:
@@ -251,4 +254,5 @@ def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_setti
         local[:, b] = _swing_twist_rotation(g_a, offsets[c], child - mid, _twist_theta(x, b))
 
     pos, glob = B.fk(offsets, p0, local)
-    return dict(positions=pos, local_rot=local, global_rot=glob, contacts=x[:, CONTACTS].copy(), root_pos=p0)
+    return dict(positions=pos, local_rot=local, global_rot=glob, contacts=np.clip(x[:, CONTACTS], 0.0, 1.0),
+                root_pos=p0)

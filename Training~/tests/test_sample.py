@@ -147,6 +147,8 @@ def test_decode_bad_input_stays_finite():
     x = np.zeros((5, S.X_DIM))
     x[1] = np.nan
     x[2] = 1e30
+    dev = dev.copy()
+    dev[3, 1, :3] = np.nan                 # a broken controller counts as masked
     d = S.decode(x, dev, np.ones((5, 2)), o)
     for k in ("positions", "local_rot", "global_rot"):
         assert np.all(np.isfinite(d[k]))
