@@ -61,7 +61,7 @@ namespace EgoMDM.Tests
                         Pose(g * l.position + shift, g * l.rotation, l.isTracked),
                         Pose(g * r.position + shift, g * r.rotation));
                     for (int i = 0; i < ConditionLayout.Size; i++)
-                        Assert.That(c2[i], Is.EqualTo(c1[i]).Within(2e-3f * Math.Max(1f, Math.Abs(c1[i]))),
+                        Assert.That(c2[i], Is.EqualTo(c1[i]).Within(2e-4f * Math.Max(1f, Math.Abs(c1[i]))),
                             $"scene {scene} frame {frame} element {i}");
                     if (frame == 3) Assert.That(Math.Abs(c1[ConditionLayout.HeadLinearVelocity]) + Math.Abs(c1[ConditionLayout.HeadAngularVelocity + 1]), Is.GreaterThan(0f));
                 }
