@@ -68,6 +68,12 @@ namespace EgoMDM.Core
         /// <summary>Metric group "root" (the pelvis).</summary>
         public static ReadOnlySpan<int> Root => RootGroup;
 
+        // Index accessors read the static tables directly, which Burst supports; the span properties suit managed code.
+        public const int UpperBodyCount = 14;
+        public const int LowerBodyCount = 8;
+        public static int UpperBodyJoint(int index) => UpperGroup[index];
+        public static int LowerBodyJoint(int index) => LowerGroup[index];
+
         public static int LimbParent(Limb limb) => LimbJoints[3 * (int)limb];
         public static int LimbMid(Limb limb) => LimbJoints[3 * (int)limb + 1];
         public static int LimbChild(Limb limb) => LimbJoints[3 * (int)limb + 2];

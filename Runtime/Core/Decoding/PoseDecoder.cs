@@ -44,12 +44,10 @@ namespace EgoMDM.Core
             // Step 1-2: the pelvis in the world and every rot6d joint; limb rotations stay identity until the IK.
             Span<Quat> local = stackalloc Quat[Skeleton.JointCount];
             for (int j = 0; j < Skeleton.JointCount; j++) local[j] = Quat.Identity;
-            ReadOnlySpan<int> torso = SampleLayout.TorsoJoints;
             for (int i = 0; i < SampleLayout.TorsoRotationCount; i++)
-                local[torso[i]] = Rotation.FromRot6D(x.Slice(SampleLayout.TorsoRotation(i), 6));
-            ReadOnlySpan<int> ends = SampleLayout.EndJoints;
+                local[SampleLayout.TorsoJoint(i)] = Rotation.FromRot6D(x.Slice(SampleLayout.TorsoRotation(i), 6));
             for (int i = 0; i < SampleLayout.EndRotationCount; i++)
-                local[ends[i]] = Rotation.FromRot6D(x.Slice(SampleLayout.EndRotation(i), 6));
+                local[SampleLayout.EndJoint(i)] = Rotation.FromRot6D(x.Slice(SampleLayout.EndRotation(i), 6));
             local[0] = Quat.NormalizeSafe(yRot * local[0]);
             Vec3 p0 = origin + yRot * Read3(x, SampleLayout.PelvisPosition);
 

@@ -27,30 +27,26 @@ namespace EgoMDM.Core
             for (int i = 0; i < SampleLayout.ContactCount; i++) x125[SampleLayout.Contacts + i] = contacts4[i];
             Write3(x125, SampleLayout.PelvisPosition, inv * (pos[0] - frame.origin));
 
-            ReadOnlySpan<int> torso = SampleLayout.TorsoJoints;
             for (int i = 0; i < SampleLayout.TorsoRotationCount; i++)
             {
-                int j = torso[i];
+                int j = SampleLayout.TorsoJoint(i);
                 Quat q = j == 0 ? inv * glob[0] : local22[j];
                 Rotation.ToRot6D(q, x125.Slice(SampleLayout.TorsoRotation(i), 6));
             }
-            ReadOnlySpan<int> ends = SampleLayout.EndJoints;
             for (int i = 0; i < SampleLayout.EndRotationCount; i++)
-                Rotation.ToRot6D(local22[ends[i]], x125.Slice(SampleLayout.EndRotation(i), 6));
+                Rotation.ToRot6D(local22[SampleLayout.EndJoint(i)], x125.Slice(SampleLayout.EndRotation(i), 6));
 
-            ReadOnlySpan<int> rel = SampleLayout.RelativeJoints;
             for (int i = 0; i < SampleLayout.RelativePositionCount; i++)
-                Write3(x125, SampleLayout.RelativePosition(i), inv * (pos[rel[i]] - pos[0]));
+                Write3(x125, SampleLayout.RelativePosition(i), inv * (pos[SampleLayout.RelativeJoint(i)] - pos[0]));
 
             Quat lr = Quat.Inverse(Quat.NormalizeSafe(left.rotation));
             Quat rr = Quat.Inverse(Quat.NormalizeSafe(right.rotation));
             Write3(x125, SampleLayout.WristInControllerOf(0), lr * (pos[(int)Joint.LeftWrist] - left.position));
             Write3(x125, SampleLayout.WristInControllerOf(1), rr * (pos[(int)Joint.RightWrist] - right.position));
 
-            ReadOnlySpan<int> tw = SampleLayout.TwistJoints;
             for (int i = 0; i < SampleLayout.TwistCount; i++)
             {
-                int j = tw[i];
+                int j = SampleLayout.TwistJoint(i);
                 float theta = SwingTwist.TwistAngle(local22[j], shape[Skeleton.MainChild(j)]);
                 x125[SampleLayout.Twist(i)] = MathF.Cos(theta);
                 x125[SampleLayout.Twist(i) + 1] = MathF.Sin(theta);

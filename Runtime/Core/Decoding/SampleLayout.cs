@@ -46,6 +46,14 @@ namespace EgoMDM.Core
         /// <summary>L_shoulder, R_shoulder, L_elbow, R_elbow, L_hip, R_hip, L_knee, R_knee.</summary>
         public static ReadOnlySpan<int> TwistJoints => TwistJointTable;
 
+        // Index accessors read the static tables directly (what Burst supports); the span properties above are for
+        // managed callers.
+        public static int ContactJoint(int index) => ContactJointTable[index];
+        public static int TorsoJoint(int index) => TorsoJointTable[index];
+        public static int EndJoint(int index) => EndJointTable[index];
+        public static int RelativeJoint(int index) => RelativeJointTable[index];
+        public static int TwistJoint(int index) => TwistJointTable[index];
+
         /// <summary>Start of the rot6d block of a torso (index into <see cref="TorsoJoints"/>) joint.</summary>
         public static int TorsoRotation(int index) => TorsoRotations + 6 * index;
         public static int EndRotation(int index) => EndRotations + 6 * index;

@@ -202,16 +202,13 @@ namespace EgoMDM.Tests
             Case c = RandomReachableCase(rng);
             var s = LimbSettings.Default;
             float acc = 0f;
-            for (int i = 0; i < 100; i++) { Solve(c, s, out Quat qa, out _, out _, out _); acc += qa.w; }
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 10000; i++)
+            AllocationMeter.AssertNoAllocation(10000, i =>
             {
-                c.child.x += 1e-6f;
-                Solve(c, s, out Quat qa, out _, out _, out _);
+                Case ci = c;
+                ci.child.x += i * 1e-7f;
+                Solve(ci, s, out Quat qa, out _, out _, out _);
                 acc += qa.w;
-            }
-            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
-            Assert.That(allocated, Is.EqualTo(0), "bytes allocated by 10,000 solves");
+            }, "LimbIK.Solve");
             Assert.That(float.IsFinite(acc), Is.True);
         }
     }
