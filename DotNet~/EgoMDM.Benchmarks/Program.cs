@@ -10,11 +10,17 @@ namespace EgoMDM.Benchmarks
     /// <summary>
     /// <c>dotnet run -c Release --project DotNet~/EgoMDM.Benchmarks</c> runs every benchmark with a short job
     /// (about a minute in all); BenchmarkDotNet's own arguments replace that, e.g. <c>-- --filter *LimbIk* --job medium</c>.
+    /// <c>-- --quick</c> measures in-process instead, in a few seconds (see <see cref="QuickMeasure"/>).
     /// </summary>
     public static class Program
     {
         public static int Main(string[] args)
         {
+            if (Array.IndexOf(args, "--quick") >= 0)
+            {
+                QuickMeasure.Run();
+                return 0;
+            }
             var config = DefaultConfig.Instance
                 .AddDiagnoser(MemoryDiagnoser.Default)
                 .AddColumn(StatisticColumn.Min, StatisticColumn.Median, StatisticColumn.P95);
