@@ -28,6 +28,15 @@ namespace UnityEngine
     public class Object
     {
         protected Object() { }
+
+        public static void DestroyImmediate(Object obj) => throw new NotSupportedException();
+    }
+
+    public sealed class GameObject : Object
+    {
+        public GameObject(string name) => throw new NotSupportedException();
+
+        public T AddComponent<T>() where T : Component => throw new NotSupportedException();
     }
 
     public class Component : Object
