@@ -1,0 +1,90 @@
+using System;
+using System.Collections.Generic;
+using EgoMDM.Core;
+using EgoMDM.Onnx;
+using Spectre.Console;
+
+namespace EgoMDM.Cli
+{
+    /// <summary>`egomdm eval PATH...`: the seed's metrics over recorded sessions with ground truth.</summary>
+    public static class EvalCommand
+    {
+        public const string Usage =
+            "usage: egomdm eval PATH... [--masking none|seed|left|right|both] [--json] [options]\n\n" +
+            "Reconstructs every session (files, or folders searched for *.egosession) and prints the seed's metrics\n" +
+            "(MPJPE, UPE, LPE, HPE, RPE, MPJVE, Jitter, Skate, Ground, HPE-masked) per session and over all.\n\n" +
+            "  --masking MODE  controller positions hidden from the model: none (default), seed (the synthetic\n" +
+            "                  generator of signals.md, seeded by --seed), left, right or both throughout\n" +
+            "  --json          print JSON on stdout instead of the table (progress stays on stderr)\n" +
+            TrackerOptions.Help;
+
+        public static int Run(string[] args)
+        {
+            CommandLine cl = CommandLine.Parse("eval", args, 1, TrackerOptions.With("masking"), new[] { "json" });
+            if (cl.Help) { Console.Out.Write(Usage); return ExitCode.Ok; }
+            if (cl.Positionals.Count == 0) throw CliError.Usage("eval: give at least one session file or folder.\n" + Usage);
+            MaskingMode masking = ControllerMasking.Parse(cl.String("masking", "none"));
+            TrackerOptions opt = TrackerOptions.From("eval", cl);
+            bool json = cl.Flag("json");
+            List<string> files = SessionFiles.Expand(cl.Positionals);
+            using OnnxMotionModel model = ModelLoader.Load(opt.Model);
+            BodyTracker tracker = opt.CreateTracker(model);
+
+            var rows = new List<MetricsReport.Row>();
+            var overall = new MetricAccumulator();
+            var totals = new TrackerCounters();
+            var perSession = new MetricAccumulator();
+            int skipped = 0;
+            void EvaluateOne(string file)
+            {
+                SessionReadResult read = SessionFiles.Read(file);
+                if (!read.Session.HasGroundTruth)
+                {
+                    Console.Error.WriteLine($"skipped {file}: no ground truth to compare with.");
+                    skipped++;
+                    return;
+                }
+                perSession.Clear();
+                // Overall numbers are means over all terms of all sessions (not of per-session means).
+                Reconstruction rec = SessionReconstructor.Run(SessionFiles.NameOf(file), read.Session, tracker, masking, opt.Seed, perSession, overall);
+                rows.Add(new MetricsReport.Row { Name = rec.Name, Metrics = perSession.Result(), Counters = rec.Counters });
+                totals = MetricsReport.Sum(totals, rec.Counters);
+            }
+
+            var err = AnsiConsole.Create(new AnsiConsoleSettings { Out = new AnsiConsoleOutput(Console.Error) });
+            if (!Console.IsErrorRedirected)
+            {
+                err.Progress().AutoClear(true).Columns(new TaskDescriptionColumn(), new ProgressBarColumn(), new PercentageColumn(), new RemainingTimeColumn())
+                    .Start(ctx =>
+                    {
+                        ProgressTask task = ctx.AddTask("evaluating", true, files.Count);
+                        foreach (string file in files)
+                        {
+                            task.Description = Markup.Escape(SessionFiles.NameOf(file));
+                            EvaluateOne(file);
+                            task.Increment(1);
+                        }
+                    });
+            }
+            else
+            {
+                for (int i = 0; i < files.Count; i++)
+                {
+                    Console.Error.WriteLine($"[{i + 1}/{files.Count}] {files[i]}");
+                    EvaluateOne(files[i]);
+                }
+            }
+            if (rows.Count == 0) throw CliError.Input("eval: none of the sessions has ground truth (BODY frames); nothing to evaluate.");
+            var all = new MetricsReport.Row { Name = "all", Metrics = overall.Result(), Counters = totals };
+            int k = opt.EffectiveSteps(model);
+            if (json)
+                Console.Out.WriteLine(MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed));
+            else
+            {
+                AnsiConsole.Write(MetricsReport.Table(rows, all, $"EgoMDM, K = {k}, masking {ControllerMasking.Name(masking)}, {rows.Count} session(s)"));
+                if (skipped > 0) Console.Out.WriteLine($"{skipped} session(s) without ground truth skipped.");
+            }
+            return ExitCode.Ok;
+        }
+    }
+}

@@ -1,0 +1,115 @@
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Text;
+using System.Text.Json;
+using EgoMDM.Core;
+using Spectre.Console;
+
+namespace EgoMDM.Cli
+{
+    /// <summary>The seed's metrics (section 3) per session and over all, as a console table or JSON.</summary>
+    public static class MetricsReport
+    {
+        public sealed class Row
+        {
+            public string Name;
+            public MetricResults Metrics;
+            public TrackerCounters Counters;
+        }
+
+        static string F(double v) => v.ToString("0.00", CultureInfo.InvariantCulture);
+
+        public static Table Table(IReadOnlyList<Row> rows, Row overall, string caption)
+        {
+            var table = new Table().Border(TableBorder.Rounded);
+            table.Title = new TableTitle(caption);
+            table.AddColumn("session");
+            foreach (string h in new[] { "frames", "MPJPE", "UPE", "LPE", "HPE", "RPE", "MPJVE", "Jitter", "Skate", "Ground", "HPE-masked" })
+                table.AddColumn(new TableColumn(h).RightAligned());
+            foreach (Row r in rows) table.AddRow(Cells(r, false));
+            if (overall != null && rows.Count > 1) table.AddRow(Cells(overall, true));
+            table.Caption = new TableTitle("cm; MPJVE cm/s; Jitter 10^2 m/s^3; no alignment; 60 fps");
+            return table;
+        }
+
+        static string[] Cells(Row r, bool bold)
+        {
+            MetricResults m = r.Metrics;
+            string name = Markup.Escape(r.Name);
+            var cells = new[]
+            {
+                bold ? "[bold]" + name + "[/]" : name,
+                m.frames.ToString(CultureInfo.InvariantCulture),
+                F(m.mpjpe), F(m.upe), F(m.lpe), F(m.hpe), F(m.rpe), F(m.mpjve), F(m.jitter), F(m.skate), F(m.ground),
+                m.maskedHandTerms > 0 ? F(m.hpeMasked) : "-",
+            };
+            return cells;
+        }
+
+        public static string Json(IReadOnlyList<Row> rows, Row overall, string model, int steps, string masking, ulong seed)
+        {
+            using var stream = new MemoryStream();
+            using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true }))
+            {
+                w.WriteStartObject();
+                w.WriteString("model", model);
+                w.WriteNumber("steps", steps);
+                w.WriteString("masking", masking);
+                w.WriteNumber("seed", seed);
+                w.WritePropertyName("sessions");
+                w.WriteStartArray();
+                foreach (Row r in rows) WriteRow(w, r);
+                w.WriteEndArray();
+                w.WritePropertyName("overall");
+                WriteRow(w, overall);
+                w.WriteEndObject();
+            }
+            return Encoding.UTF8.GetString(stream.ToArray());
+        }
+
+        static void WriteRow(Utf8JsonWriter w, Row r)
+        {
+            MetricResults m = r.Metrics;
+            w.WriteStartObject();
+            w.WriteString("name", r.Name);
+            w.WriteNumber("frames", m.frames);
+            w.WriteNumber("mpjpe_cm", m.mpjpe);
+            w.WriteNumber("upe_cm", m.upe);
+            w.WriteNumber("lpe_cm", m.lpe);
+            w.WriteNumber("hpe_cm", m.hpe);
+            w.WriteNumber("rpe_cm", m.rpe);
+            w.WriteNumber("mpjve_cm_s", m.mpjve);
+            w.WriteNumber("jitter_1e2_m_s3", m.jitter);
+            w.WriteNumber("skate_cm", m.skate);
+            w.WriteNumber("ground_cm", m.ground);
+            w.WriteNumber("penetration_cm", m.penetration);
+            w.WriteNumber("floating_cm", m.floating);
+            if (m.maskedHandTerms > 0) w.WriteNumber("hpe_masked_cm", m.hpeMasked);
+            else w.WriteNull("hpe_masked_cm");
+            w.WriteNumber("skipped_frames", m.skippedFrames);
+            TrackerCounters c = r.Counters;
+            w.WriteStartObject("tracker");
+            w.WriteNumber("ticks", c.ticks);
+            w.WriteNumber("held_ticks", c.heldTicks);
+            w.WriteNumber("teleports", c.teleports);
+            w.WriteNumber("dropped_non_finite", c.droppedNonFinite);
+            w.WriteNumber("dropped_out_of_order", c.droppedOutOfOrder);
+            w.WriteNumber("zero_rotations", c.zeroRotations);
+            w.WriteEndObject();
+            w.WriteEndObject();
+        }
+
+        public static TrackerCounters Sum(TrackerCounters a, TrackerCounters b) => new TrackerCounters
+        {
+            ticks = a.ticks + b.ticks,
+            acceptedSamples = a.acceptedSamples + b.acceptedSamples,
+            droppedNonFinite = a.droppedNonFinite + b.droppedNonFinite,
+            droppedOutOfOrder = a.droppedOutOfOrder + b.droppedOutOfOrder,
+            zeroRotations = a.zeroRotations + b.zeroRotations,
+            teleports = a.teleports + b.teleports,
+            heldTicks = a.heldTicks + b.heldTicks,
+            skippedTicks = a.skippedTicks + b.skippedTicks,
+        };
+    }
+}

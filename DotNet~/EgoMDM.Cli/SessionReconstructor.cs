@@ -1,0 +1,131 @@
+using System;
+using EgoMDM.Core;
+
+namespace EgoMDM.Cli
+{
+    /// <summary>
+    /// Replays a recorded session through a <see cref="BodyTracker"/> as a headset would deliver it: samples in
+    /// recording order, ticks on the ground truth's frame times (so every prediction has its truth), each tick run
+    /// once the samples that bracket it have arrived (one tick of look-ahead, the latency of a live system).
+    /// Evaluation masking clears the controllers' tracked flags on the masked frames before the tracker sees them.
+    /// </summary>
+    public static class SessionReconstructor
+    {
+        const double Lookahead = 1.0 / 60.0;
+
+        public static Reconstruction Run(string name, Session session, BodyTracker tracker, MaskingMode masking, ulong maskSeed,
+            params MetricAccumulator[] metrics)
+        {
+            BodyShape shape = ShapeOf(session);
+            tracker.Reset();
+            tracker.SetShape(shape);
+
+            double[] times = session.HasGroundTruth ? session.frameTimes : TickTimes(session);
+            int frames = times.Length;
+            var rec = new Reconstruction
+            {
+                Name = name,
+                Frames = frames,
+                Times = times,
+                Joints = new Vec3[frames * Skeleton.JointCount],
+                LocalRotations = new Quat[frames * Skeleton.JointCount],
+                Roots = new Vec3[frames],
+                Devices = new Vec3[frames * 3],
+                DeviceTracked = new bool[frames * 3],
+                HasGroundTruth = session.HasGroundTruth,
+                Shape = tracker.Settings.shape,
+            };
+            if (frames == 0) return rec;
+
+            var left = new bool[frames];
+            var right = new bool[frames];
+            ControllerMasking.Fill(masking, maskSeed, left, right);
+            tracker.SetTickOrigin(times[0]);
+
+            foreach (MetricAccumulator m in metrics) m.BeginSequence();
+            DeviceSample[] samples = session.samples;
+            int next = 0;
+            var last = new DevicePose[3];
+            Span<Vec3> pred = stackalloc Vec3[Skeleton.JointCount];
+            Span<Quat> local = stackalloc Quat[Skeleton.JointCount];
+            for (int f = 0; f < frames; f++)
+            {
+                double t = times[f];
+                while (next < samples.Length && samples[next].pose.timestamp <= t + Lookahead)
+                {
+                    DeviceSample s = samples[next++];
+                    if (s.device < 0 || s.device > 2) continue;
+                    DevicePose pose = s.pose;
+                    if (s.device > 0)
+                    {
+                        int frame = FrameOf(pose.timestamp, times[0], frames);
+                        if (!(s.device == 1 ? left[frame] : right[frame])) pose.isTracked = false;
+                    }
+                    tracker.AddSample((Device)s.device, pose);
+                    last[s.device] = pose;
+                }
+                // A hair past the frame time so that float rounding of k/60 never leaves this frame's tick undone.
+                tracker.Update(t + 1e-7);
+                ref readonly BodyPose bp = ref tracker.CurrentPose;
+                bp.CopyPositions(pred);
+                bp.CopyLocalRotations(local);
+                pred.CopyTo(rec.Joints.AsSpan(f * Skeleton.JointCount, Skeleton.JointCount));
+                local.CopyTo(rec.LocalRotations.AsSpan(f * Skeleton.JointCount, Skeleton.JointCount));
+                rec.Roots[f] = bp.rootPosition;
+                for (int d = 0; d < 3; d++)
+                {
+                    rec.Devices[3 * f + d] = last[d].position;
+                    rec.DeviceTracked[3 * f + d] = last[d].isTracked;
+                }
+                if (session.HasGroundTruth)
+                    foreach (MetricAccumulator m in metrics) m.Add(pred, session.JointPositionsOf(f), left[f], right[f]);
+            }
+            rec.Counters = tracker.Counters;
+            return rec;
+        }
+
+        static int FrameOf(double time, double origin, int frames)
+        {
+            double f = Math.Floor((time - origin) * 60.0 + 0.5);
+            if (!(f >= 0)) return 0;
+            return f >= frames ? frames - 1 : (int)f;
+        }
+
+        /// <summary>Without ground truth: ticks from the first to the last sample.</summary>
+        static double[] TickTimes(Session session)
+        {
+            if (session.samples.Length == 0) return Array.Empty<double>();
+            double first = double.PositiveInfinity, lastT = double.NegativeInfinity;
+            foreach (DeviceSample s in session.samples)
+            {
+                if (s.device != 0) continue;
+                first = Math.Min(first, s.pose.timestamp);
+                lastT = Math.Max(lastT, s.pose.timestamp);
+            }
+            if (double.IsInfinity(first)) return Array.Empty<double>();
+            int n = (int)Math.Floor((lastT - first) * 60.0 + 1e-9) + 1;
+            var times = new double[n];
+            for (int i = 0; i < n; i++) times[i] = first + i / 60.0;
+            return times;
+        }
+
+        /// <summary>The recorded body shape, else the default body scaled to the recorded user height.</summary>
+        public static BodyShape ShapeOf(Session session)
+        {
+            Vec3[] offsets = session.metadata.restOffsets;
+            if (offsets != null && offsets.Length == Skeleton.JointCount)
+            {
+                BodyShape s = BodyShape.FromOffsets(offsets);
+                if (s.IsValid) return s;
+            }
+            BodyShape d = BodyShape.Default;
+            float h = session.metadata.userHeight;
+            if (h > 0.5f && h < 2.5f)
+            {
+                float k = h / d.Height;
+                for (int j = 1; j < Skeleton.JointCount; j++) d[j] = d[j] * k;
+            }
+            return d;
+        }
+    }
+}

@@ -1,0 +1,45 @@
+using System.Collections.Generic;
+using EgoMDM.Core;
+using EgoMDM.Onnx;
+
+namespace EgoMDM.Cli
+{
+    /// <summary>Options shared by the verbs that run the model: --model, --steps, --seed.</summary>
+    public sealed class TrackerOptions
+    {
+        public static readonly string[] Valued = { "model", "steps", "seed" };
+        public const string Help =
+            "  --model DIR     model folder with egomdm.json (default: the bundled Runtime/Models)\n" +
+            "  --steps K       DDIM steps per frame, 1..1000 (default: the model's, 5)\n" +
+            "  --seed N        initial-noise seed (default 0)\n";
+
+        public string Model;
+        public int Steps;
+        public ulong Seed;
+
+        public static TrackerOptions From(string verb, CommandLine cl) => new TrackerOptions
+        {
+            Model = cl.String("model"),
+            Steps = cl.Int(verb, "steps", 0, 1, 1000),
+            Seed = cl.ULong(verb, "seed", 0),
+        };
+
+        public BodyTracker CreateTracker(OnnxMotionModel model)
+        {
+            var settings = BodyTrackerSettings.Default;
+            settings.samplingSteps = Steps > 0 ? Steps : model.Info.DefaultSamplingSteps;
+            settings.noiseSeed = Seed;
+            return new BodyTracker(model, model, model.Info, settings);
+        }
+
+        public int EffectiveSteps(OnnxMotionModel model) =>
+            model.Info.Mode == MotionModelMode.Regression ? 1 : (Steps > 0 ? Steps : model.Info.DefaultSamplingSteps);
+
+        public static List<string> With(params string[] more)
+        {
+            var all = new List<string>(Valued);
+            all.AddRange(more);
+            return all;
+        }
+    }
+}
