@@ -22,7 +22,23 @@ namespace EgoMDM.Package.Tests
             }
         }
 
-        /// <summary>The read-only shared material (../shared beside the package root, in CI and for developers).</summary>
-        public static string Shared => System.IO.Path.GetFullPath(System.IO.Path.Combine(Path, "..", "shared"));
+        /// <summary>
+        /// The read-only shared material: <c>$EGOMDM_SHARED</c> if set, else the nearest <c>shared/</c> beside the
+        /// package root or one of its ancestors (CI and developers have it at <c>../shared</c>).
+        /// </summary>
+        public static string Shared
+        {
+            get
+            {
+                string fromEnv = Environment.GetEnvironmentVariable("EGOMDM_SHARED");
+                if (!string.IsNullOrEmpty(fromEnv)) return System.IO.Path.GetFullPath(fromEnv);
+                for (var dir = new DirectoryInfo(Path).Parent; dir != null; dir = dir.Parent)
+                {
+                    string candidate = System.IO.Path.Combine(dir.FullName, "shared");
+                    if (Directory.Exists(System.IO.Path.Combine(candidate, "unity-api"))) return candidate;
+                }
+                return System.IO.Path.GetFullPath(System.IO.Path.Combine(Path, "..", "shared"));
+            }
+        }
     }
 }

@@ -24,7 +24,7 @@ namespace EgoMDM.Package.Tests
         public static UnityApiDatabase Load(string path)
         {
             if (!File.Exists(path))
-                throw new FileNotFoundException("Unity API database not found; shared/ must sit beside the package root", path);
+                throw new FileNotFoundException("Unity API database not found: shared/ must sit beside the package root (or set EGOMDM_SHARED to its folder)", path);
             var db = new UnityApiDatabase();
             var csb = new SqliteConnectionStringBuilder { DataSource = path, Mode = SqliteOpenMode.ReadOnly };
             using (var connection = new SqliteConnection(csb.ToString()))
