@@ -17,6 +17,7 @@ namespace EgoMDM.Core
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public Quat(float x, float y, float z, float w) { this.x = x; this.y = y; this.z = z; this.w = w; }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Quat operator *(Quat a, Quat b) => new Quat(
             a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
             a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
@@ -40,6 +41,7 @@ namespace EgoMDM.Core
         public Quat Conjugate => new Quat(-x, -y, -z, w);
 
         /// <summary>Inverse of a unit quaternion (its conjugate).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Quat Inverse(Quat q) => new Quat(-q.x, -q.y, -q.z, q.w);
 
         public static float Dot(Quat a, Quat b) => a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;

@@ -206,7 +206,7 @@ namespace EgoMDM.Tests
             double bestDecode = double.MaxValue, bestLimb = double.MaxValue;
             float acc = 0f;
             var sw = new Stopwatch();
-            for (int round = 0; round < 3; round++)
+            for (int round = 0; round < 5; round++)
             {
                 sw.Restart();
                 for (int i = 0; i < calls; i++) PoseDecoder.Decode(x, sc.frame, sc.left, sc.right, sc.shape, ik, ref pose);
@@ -220,7 +220,7 @@ namespace EgoMDM.Tests
                 }
                 bestLimb = Math.Min(bestLimb, sw.Elapsed.TotalMilliseconds * 1000.0 / calls);
             }
-            TestContext.WriteLine($"decode {bestDecode:F3} us/frame, LimbIK.Solve {bestLimb:F3} us/limb (best of 3 rounds) {acc}");
+            TestContext.WriteLine($"decode {bestDecode:F3} us/frame, LimbIK.Solve {bestLimb:F3} us/limb (best of 5 rounds) {acc}");
             // Loose bound (debug builds on a shared CPU are far slower than the release figure printed above).
             Assert.That(bestDecode, Is.LessThan(2000.0));
         }
