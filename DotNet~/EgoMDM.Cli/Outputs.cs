@@ -36,13 +36,7 @@ namespace EgoMDM.Cli
                 tracked[f] = new[] { rec.DeviceTracked[3 * f], rec.DeviceTracked[3 * f + 1], rec.DeviceTracked[3 * f + 2] };
             }
             // Seen from in front of the user's first heading, whatever way they face in the world.
-            Quat heading = Quat.Identity;
-            if (n > 0)
-            {
-                Quat pelvis = rec.LocalRotations[0];
-                heading = CanonicalFrame.FromHmd(Vec3.Zero, pelvis).rotation;
-                heading = heading * Quat.YawRotation(System.MathF.PI);
-            }
+            Quat heading = CanonicalFrame.FromHmd(Vec3.Zero, rec.FirstHeadRotation).rotation * Quat.YawRotation(System.MathF.PI);
             try
             {
                 Filmstrip.Write(path, title, pred, truth, devices, tracked, heading);

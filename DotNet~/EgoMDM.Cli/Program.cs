@@ -19,8 +19,6 @@ namespace EgoMDM.Cli
 
         public static int Main(string[] args)
         {
-            // Redirected output (CI logs, files) has no terminal width; tables would wrap at Spectre's 80 columns.
-            if (Console.IsOutputRedirected) Spectre.Console.AnsiConsole.Profile.Width = 160;
             try
             {
                 if (args.Length == 0) { Console.Error.Write(Usage); return ExitCode.Usage; }

@@ -16,6 +16,8 @@ namespace EgoMDM.Cli
         /// <summary>World device positions at each frame, Frames * 3, and whether the model saw them tracked.</summary>
         public Vec3[] Devices;
         public bool[] DeviceTracked;
+        /// <summary>The HMD's rotation at the first frame: the filmstrip looks at the user from that heading.</summary>
+        public Quat FirstHeadRotation = Quat.Identity;
         public bool HasGroundTruth;
         public MetricResults Metrics;
         public TrackerCounters Counters;

@@ -63,6 +63,7 @@ namespace EgoMDM.Cli
                     }
                     tracker.AddSample((Device)s.device, pose);
                     last[s.device] = pose;
+                    if (s.device == 0 && f == 0) rec.FirstHeadRotation = pose.rotation;
                 }
                 // A hair past the frame time so that float rounding of k/60 never leaves this frame's tick undone.
                 tracker.Update(t + 1e-7);

@@ -83,7 +83,7 @@ namespace EgoMDM.Cli
                     AddRow(table, "[bold]whole frame[/]", total);
                     table.Caption = new TableTitle(FormattableString.Invariant(
                         $"managed allocation {bytesPerFrame:0.##} bytes/frame, {collections} gen-0 GCs; {Environment.ProcessorCount} cores, {RuntimeLabel()}"));
-                    AnsiConsole.Write(table);
+                    Terminal.Out().Write(table);
                 }
                 return ExitCode.Ok;
             }

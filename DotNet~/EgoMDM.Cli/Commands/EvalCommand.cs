@@ -51,7 +51,7 @@ namespace EgoMDM.Cli
                 totals = MetricsReport.Sum(totals, rec.Counters);
             }
 
-            var err = AnsiConsole.Create(new AnsiConsoleSettings { Out = new AnsiConsoleOutput(Console.Error) });
+            IAnsiConsole err = Terminal.Error();
             if (!Console.IsErrorRedirected)
             {
                 err.Progress().AutoClear(true).Columns(new TaskDescriptionColumn(), new ProgressBarColumn(), new PercentageColumn(), new RemainingTimeColumn())
@@ -81,7 +81,7 @@ namespace EgoMDM.Cli
                 Console.Out.WriteLine(MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed));
             else
             {
-                AnsiConsole.Write(MetricsReport.Table(rows, all, $"EgoMDM, K = {k}, masking {ControllerMasking.Name(masking)}, {rows.Count} session(s)"));
+                Terminal.Out().Write(MetricsReport.Table(rows, all, $"EgoMDM, K = {k}, masking {ControllerMasking.Name(masking)}, {rows.Count} session(s)"));
                 if (skipped > 0) Console.Out.WriteLine($"{skipped} session(s) without ground truth skipped.");
             }
             return ExitCode.Ok;
