@@ -11,6 +11,7 @@ Usage (from anywhere):
     python3 Tools~/generate_metas.py            create the missing .meta files, print them
     python3 Tools~/generate_metas.py --check    change nothing; exit 1 if a .meta is missing or orphaned
     python3 Tools~/generate_metas.py --tracked-only   consider only files git already tracks
+    python3 Tools~/generate_metas.py --prune    also delete .meta files whose asset is gone
 
 DotNet~/EgoMDM.Package.Tests applies the same rules and fails on a missing, orphaned, duplicated or malformed
 .meta; keep the two in step.
@@ -118,6 +119,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--check", action="store_true", help="report only; exit 1 on a missing or orphaned .meta")
     parser.add_argument("--tracked-only", action="store_true", help="only files git already tracks")
+    parser.add_argument("--prune", action="store_true", help="delete orphaned .meta files")
     parser.add_argument("--root", default=PACKAGE_ROOT, help="package root (default: this script's package)")
     args = parser.parse_args(argv)
 
@@ -127,8 +129,13 @@ def main(argv=None):
     orphaned = sorted(m for m in metas if m[:-len(".meta")] not in assets
                       and not os.path.exists(os.path.join(args.root, m[:-len(".meta")])))
 
+    if args.prune and not args.check:
+        for m in orphaned:
+            os.remove(os.path.join(args.root, m))
+            print(f"deleted orphan: {m}")
+        orphaned = []
     for m in orphaned:
-        print(f"orphaned: {m} (its asset is gone: delete it, or restore the asset)")
+        print(f"orphaned: {m} (its asset is gone: delete it, run with --prune, or restore the asset)")
     if args.check:
         for a in missing:
             print(f"missing: {a}.meta")
