@@ -28,6 +28,15 @@ COLUMNS = ("MPJPE", "UPE", "LPE", "HPE", "RPE", "MPJVE", "Jitter", "Skate", "Gro
 PredictFn = Callable[[object, np.ndarray, int, int], np.ndarray]
 
 
+EVAL_KEYS = ("cond", "joints", "devices", "clip_start", "clip_len", "clip_split", "clip_body", "clip_name")
+
+
+def load_eval_arrays(path: str) -> Dict[str, np.ndarray]:
+    """Only the arrays evaluation needs (the cache's x and rotations stay on disk: the full cache is GBs)."""
+    with np.load(path, allow_pickle=False) as z:
+        return {k: z[k] for k in EVAL_KEYS if k in z.files}
+
+
 def clip_indices(data: Dict[str, np.ndarray], split: str, max_clips: Optional[int] = None) -> List[int]:
     idx = [int(i) for i in np.nonzero(np.asarray(data["clip_split"]) == SPLITS[split])[0]]
     return idx[:max_clips] if max_clips else idx
@@ -132,10 +141,9 @@ def main(argv=None) -> int:
 
     import torch
     torch.set_num_threads(1)
-    from .dataset import load
     from .sampling import load_model
 
-    data = load(a.data)
+    data = load_eval_arrays(a.data)
     models = [(os.path.basename(os.path.normpath(a.model)), load_model(a.model))]
     if a.baseline:
         models.append((os.path.basename(os.path.normpath(a.baseline)), load_model(a.baseline)))
