@@ -25,7 +25,7 @@ if [ "$run_dotnet" = 1 ]; then
   echo "== dotnet test DotNet~/EgoMDM.slnx"
   rm -rf "$RESULTS/dotnet"; mkdir -p "$RESULTS/dotnet"
   if ! command -v dotnet >/dev/null; then
-    echo "error: dotnet not found; install the .NET SDK (8 or later)" >&2
+    echo "error: dotnet not found; install the .NET SDK (10)" >&2
     runner_errors=$((runner_errors + 1))
   else
     dotnet test DotNet~/EgoMDM.slnx --nologo --logger "trx" --results-directory "$RESULTS/dotnet" \
