@@ -106,14 +106,25 @@ namespace EgoMDM.Core
         /// o_b and o_c, world targets for b and c, the pole direction, the twist angles of a and b (radians) and the
         /// settings. Outputs the local rotations q_a, q_b and the positions forward kinematics gives b and c with them
         /// (equal to mid' and child' of <see cref="RefinePositions"/> to float precision whenever the reach interval is
-        /// not empty; both bone lengths are exact by construction).
+        /// not empty; both bone lengths are exact by construction). Fallbacks: a non-finite parent position counts as
+        /// the origin, a non-finite or zero parent rotation as identity; a bone offset that is not finite or shorter
+        /// than <see cref="BodyShape.MinBoneLength"/> gives identity rotations with both positions at the parent.
         /// </summary>
         public static void Solve(Vec3 parentPosition, Quat parentParentRotation, Vec3 upperOffset, Vec3 lowerOffset,
             Vec3 midTarget, Vec3 childTarget, Vec3 poleDirection, float twistParent, float twistMid,
             in LimbSettings settings, out Quat parentLocal, out Quat midLocal, out Vec3 midPosition, out Vec3 childPosition)
         {
             Quat gpp = Quat.NormalizeSafe(parentParentRotation);
+            if (!parentPosition.IsFinite) parentPosition = Vec3.Zero;
             float lu = upperOffset.Length, ll = lowerOffset.Length;
+            if (!(lu >= BodyShape.MinBoneLength) || !(ll >= BodyShape.MinBoneLength) || !float.IsFinite(lu) || !float.IsFinite(ll))
+            {
+                parentLocal = Quat.Identity;
+                midLocal = Quat.Identity;
+                midPosition = parentPosition;
+                childPosition = parentPosition;
+                return;
+            }
             Vec3 rest = gpp * Vec3.NormalizeOr(upperOffset, Vec3.UnitY, DegenerateLength);
             RefinePositions(parentPosition, lu, ll, midTarget, childTarget, rest, poleDirection, settings,
                 out midPosition, out childPosition);

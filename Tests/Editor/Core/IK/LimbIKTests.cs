@@ -166,6 +166,25 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void InvalidBonesOrParentGiveTheDocumentedFallback()
+        {
+            var s = LimbSettings.Default;
+            LimbIK.Solve(Vec3.UnitY, Quat.Identity, new Vec3(float.NaN, 0, 0), Vec3.UnitX, Vec3.UnitX, Vec3.UnitZ, Vec3.UnitZ,
+                0f, 0f, s, out Quat qa, out Quat qb, out Vec3 mid, out Vec3 child);
+            Assert.That(qa, Is.EqualTo(Quat.Identity));
+            Assert.That(qb, Is.EqualTo(Quat.Identity));
+            Assert.That(mid, Is.EqualTo(Vec3.UnitY));
+            Assert.That(child, Is.EqualTo(Vec3.UnitY));
+            LimbIK.Solve(Vec3.UnitY, Quat.Identity, Vec3.UnitX, Vec3.Zero, Vec3.UnitX, Vec3.UnitZ, Vec3.UnitZ,
+                0f, 0f, s, out qa, out _, out mid, out _);
+            Assert.That(qa, Is.EqualTo(Quat.Identity));
+            LimbIK.Solve(new Vec3(float.NaN, 0, 0), new Quat(float.NaN, 0, 0, 1), Vec3.UnitX, Vec3.UnitX, Vec3.UnitX,
+                new Vec3(1, 1, 0), Vec3.UnitZ, 0f, 0f, s, out qa, out qb, out mid, out child);
+            Assert.That(qa.IsFinite && qb.IsFinite && mid.IsFinite && child.IsFinite, Is.True);
+            Assert.That(mid.Length, Is.EqualTo(1f).Within(1e-5f), "parent taken at the origin");
+        }
+
+        [Test]
         public void MidOnTheAxisBendsTowardsThePole()
         {
             var s = LimbSettings.Default;
