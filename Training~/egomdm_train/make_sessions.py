@@ -149,6 +149,45 @@ def sessions_from_bvh(paths: Sequence[str], skeleton: str, max_seconds: Optional
         yield safe_file_name(stem), build_session(dev, joints, motion.local_rot, motion.root, motion.offsets, tags, device_rate)
 
 
+_FRAME_ARRAYS = ("devices", "joints", "local_rot", "root")
+_SKIPPED_ARRAYS = ("cond", "x")  # model inputs and targets: a session needs neither
+
+
+def _memmap_npz_member(path: str, key: str) -> Optional[np.ndarray]:
+    """A member of an uncompressed .npz (np.savez) memory-mapped in place, or None if it is compressed."""
+    import struct
+    import zipfile
+    with zipfile.ZipFile(path) as zf:
+        info = zf.getinfo(key + ".npy")
+    if info.compress_type != zipfile.ZIP_STORED:
+        return None
+    with open(path, "rb") as f:
+        f.seek(info.header_offset)
+        local = f.read(30)
+        name_len, extra_len = struct.unpack("<HH", local[26:30])
+        f.seek(info.header_offset + 30 + name_len + extra_len)
+        version = np.lib.format.read_magic(f)
+        read_header = np.lib.format.read_array_header_1_0 if version == (1, 0) else np.lib.format.read_array_header_2_0
+        shape, fortran, dtype = read_header(f)
+        offset = f.tell()
+    return np.memmap(path, dtype=dtype, mode="r", offset=offset, shape=shape, order="F" if fortran else "C")
+
+
+def load_cache(path: str) -> Dict[str, np.ndarray]:
+    """The cache's per-clip arrays, with the big per-frame arrays memory-mapped: a few clips out of a
+    multi-gigabyte cache cost only their own pages, not a full load."""
+    import json
+    out: Dict[str, np.ndarray] = {}
+    with np.load(path, allow_pickle=False) as z:
+        for k in z.files:
+            if k in _SKIPPED_ARRAYS:
+                continue
+            mm = _memmap_npz_member(path, k) if k in _FRAME_ARRAYS else None
+            out[k] = mm if mm is not None else z[k]
+    out["meta"] = json.loads(str(out.pop("meta_json"))) if "meta_json" in out else {}
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="egomdm_train.make_sessions", description=__doc__.split("\n\n")[0])
     src = ap.add_mutually_exclusive_group(required=True)
@@ -169,8 +208,7 @@ def main(argv=None) -> int:
         ap.error("--device-rate must be positive")
 
     if a.data:
-        from .dataset import load
-        cache = load(a.data)
+        cache = load_cache(a.data)
         split = {"train": 0, "heldout": 1, "random-val": 2, "all": None}[a.split]
         made = sessions_from_cache(cache, split, a.clips, a.max_seconds, a.max_total_seconds, a.device_rate, a.start_seconds)
     else:
