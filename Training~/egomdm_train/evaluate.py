@@ -38,8 +38,12 @@ def load_eval_arrays(path: str) -> Dict[str, np.ndarray]:
 
 
 def clip_indices(data: Dict[str, np.ndarray], split: str, max_clips: Optional[int] = None) -> List[int]:
-    idx = [int(i) for i in np.nonzero(np.asarray(data["clip_split"]) == SPLITS[split])[0]]
-    return idx[:max_clips] if max_clips else idx
+    """Clips of ``split``; ``max_clips`` picks that many evenly spaced over the split (the cache is ordered by
+    dataset, action and style, so the first N would all be alike)."""
+    idx = np.nonzero(np.asarray(data["clip_split"]) == SPLITS[split])[0]
+    if max_clips and max_clips < len(idx):
+        idx = idx[np.unique(np.round(np.linspace(0, len(idx) - 1, max_clips)).astype(int))]
+    return [int(i) for i in idx]
 
 
 def clip_mask(n: int, masking: str, seed: int) -> np.ndarray:

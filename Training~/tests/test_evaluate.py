@@ -115,3 +115,10 @@ def test_cli_runs_a_real_untrained_checkpoint(data, tmp_path, capsys):
     assert [r["steps"] for r in rep["rows"]] == [1, 2] and rep["clips"] == 1
     assert np.isfinite(rep["rows"][0]["metrics"]["MPJPE"])
     assert "| tiny.pt | 2 |" in capsys.readouterr().out
+
+
+def test_max_clips_spreads_over_the_split():
+    d = {"clip_split": np.array([1] * 10 + [0] * 3 + [1] * 10)}
+    assert E.clip_indices(d, "heldout", 3) == [0, 13, 22]
+    assert E.clip_indices(d, "train") == [10, 11, 12]
+    assert len(E.clip_indices(d, "heldout", 50)) == 20
