@@ -1,4 +1,8 @@
 // Stand-ins for UnityEngine.XR's device API (the XR module), with the overloads XRDeviceSource calls.
+// The API database records names and kinds but not types: field and parameter types here follow the Script
+// Reference pages (e.g. https://docs.unity.com/en-us/engine/6000.5/script-reference/unityengine/xr/commonusages/trackingstate
+// shows trackingState is an InputFeatureUsage<InputTrackingState>, which no TryGetFeatureValue overload takes,
+// so it is not stubbed and not used).
 using System;
 
 namespace UnityEngine.XR
@@ -10,14 +14,6 @@ namespace UnityEngine.XR
         RightHand = 5,
     }
 
-    [Flags]
-    public enum InputTrackingState : uint
-    {
-        None = 0,
-        Position = 1 << 0,
-        Rotation = 1 << 1,
-    }
-
     public struct InputFeatureUsage<T>
     {
     }
@@ -27,7 +23,6 @@ namespace UnityEngine.XR
         public bool isValid => throw new NotSupportedException();
 
         public bool TryGetFeatureValue(InputFeatureUsage<bool> usage, out bool value) => throw new NotSupportedException();
-        public bool TryGetFeatureValue(InputFeatureUsage<uint> usage, out uint value) => throw new NotSupportedException();
         public bool TryGetFeatureValue(InputFeatureUsage<Vector3> usage, out Vector3 value) => throw new NotSupportedException();
         public bool TryGetFeatureValue(InputFeatureUsage<Quaternion> usage, out Quaternion value) => throw new NotSupportedException();
     }
@@ -40,7 +35,6 @@ namespace UnityEngine.XR
     public static class CommonUsages
     {
         public static InputFeatureUsage<bool> isTracked;
-        public static InputFeatureUsage<uint> trackingState;
         public static InputFeatureUsage<Vector3> devicePosition;
         public static InputFeatureUsage<Quaternion> deviceRotation;
     }

@@ -10,8 +10,8 @@ namespace EgoMDM
     /// <see cref="DevicePose"/>s, in the device order of signals.md (head, left, right). OpenXR reports poses in the
     /// tracking space of the XR Origin; with <see cref="trackingSpace"/> set they are moved into world space, the
     /// space the avatar lives in.
-    /// Position validity follows OpenXR: <c>isTracked</c> and, where the runtime reports it, the position bit of
-    /// <c>trackingState</c> (a controller out of the headset's view keeps its IMU rotation but loses position).
+    /// Position validity is OpenXR's <c>isTracked</c>, the model's mask (signals.md): a controller out of the
+    /// headset's view keeps its IMU rotation but loses position.
     /// A missing or non-finite value never reaches the model: the device is marked untracked and keeps its last
     /// position and rotation (identity before the first sample, as signals.md asks).
     /// </summary>
@@ -80,8 +80,6 @@ namespace EgoMDM
             }
 
             bool tracked = device.TryGetFeatureValue(CommonUsages.isTracked, out bool isTracked) && isTracked;
-            if (tracked && device.TryGetFeatureValue(CommonUsages.trackingState, out uint state))
-                tracked = ((InputTrackingState)state & InputTrackingState.Position) != 0;
             if (tracked && device.TryGetFeatureValue(CommonUsages.devicePosition, out Vector3 position))
             {
                 Vec3 p = position.ToVec3();
