@@ -36,12 +36,18 @@ namespace EgoMDM.Core
         public static LimbSettings Default =>
             new LimbSettings(DefaultTargetWeight, DefaultMinBendDegrees, DefaultMaxBendDegrees, DefaultMaxReach);
 
+        /// <summary>True for the all-zero value (<c>default(LimbSettings)</c>, a fresh serialised field).</summary>
+        public readonly bool IsUnset => targetWeight == 0f && minBendDegrees == 0f && maxBendDegrees == 0f && maxReach == 0f;
+
         /// <summary>
-        /// The values the solver uses: a non-finite field takes its default; targetWeight is clamped to [0, 1], the
-        /// bends to [0, 180] (a minimum above the maximum is lowered to it) and maxReach to [1e-3, 1].
+        /// The values the solver uses: the all-zero value (<see cref="IsUnset"/>) means <see cref="Default"/>, because a
+        /// zero-initialised struct would otherwise fold every limb; a non-finite field takes its default; targetWeight
+        /// is clamped to [0, 1], the bends to [0, 180] (a minimum above the maximum is lowered to it) and maxReach to
+        /// [1e-3, 1].
         /// </summary>
         public readonly LimbSettings Sanitized()
         {
+            if (IsUnset) return Default;
             float w = float.IsFinite(targetWeight) ? Math.Clamp(targetWeight, 0f, 1f) : DefaultTargetWeight;
             float hi = float.IsFinite(maxBendDegrees) ? Math.Clamp(maxBendDegrees, 0f, 180f) : DefaultMaxBendDegrees;
             float lo = float.IsFinite(minBendDegrees) ? Math.Clamp(minBendDegrees, 0f, 180f) : DefaultMinBendDegrees;

@@ -215,6 +215,17 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void ZeroInitialisedSettingsMeanTheDefaults()
+        {
+            LimbSettings z = default(LimbSettings).Sanitized();
+            Assert.That(z.maxReach, Is.EqualTo(LimbSettings.DefaultMaxReach));
+            Assert.That(z.maxBendDegrees, Is.EqualTo(LimbSettings.DefaultMaxBendDegrees));
+            Assert.That(z.targetWeight, Is.EqualTo(LimbSettings.DefaultTargetWeight));
+            // Only the all-zero value is special: an explicit zero weight with other fields set stays zero.
+            Assert.That(new LimbSettings(0f, 0f, 175f, 0.9999f).Sanitized().targetWeight, Is.EqualTo(0f));
+        }
+
+        [Test]
         public void SolveAllocatesNoManagedMemory()
         {
             var rng = new Random(102);
