@@ -647,11 +647,66 @@ def golden_session(sample_count: int = 10, frame_count: int = 3) -> Session:
     return Session(golden_metadata(), samples, frames)
 
 
+DAMAGE_GOLDEN_NAME = "damage.txt"
+DAMAGE_CASES = 60
+
+
+def damage_cases(data: bytes, count: int = DAMAGE_CASES, seed: int = 11):
+    """Deterministic damaged variants of ``data``: (cut length or -1, [(position, xor mask), ...]).
+
+    Cases cycle through a truncation, one to three bit flips, and an overwritten run of up to 24 bytes.
+    """
+    rng = np.random.default_rng(seed)
+    cases = []
+    for k in range(count):
+        mode = k % 3
+        if mode == 0:
+            cases.append((int(rng.integers(0, len(data))), []))
+        elif mode == 1:
+            bits = rng.integers(0, len(data) * 8, int(rng.integers(1, 4)))
+            cases.append((-1, [(int(b) >> 3, 1 << (int(b) & 7)) for b in bits]))
+        else:
+            n = int(rng.integers(1, 25))
+            at = int(rng.integers(0, len(data) - n))
+            masks = rng.integers(1, 256, n)
+            cases.append((-1, [(at + i, int(m)) for i, m in enumerate(masks)]))
+    return cases
+
+
+def apply_damage(data: bytes, cut: int, xors) -> bytes:
+    b = bytearray(data if cut < 0 else data[:cut])
+    for pos, mask in xors:
+        b[pos] ^= mask
+    return bytes(b)
+
+
 def write_golden(directory: str) -> str:
+    """The Python-written session and the expected findings for damaged copies of it (checked by the C# reader)."""
     import os
+    from .golden_format import write_golden as write_text
     os.makedirs(directory, exist_ok=True)
     path = os.path.join(directory, PYTHON_GOLDEN_NAME)
     write_session(path, golden_session(), GOLDEN_SAMPLES_PER_CHUNK, GOLDEN_FRAMES_PER_CHUNK)
+    with open(path, "rb") as f:
+        data = f.read()
+    entries = {}
+    for k, (cut, xors) in enumerate(damage_cases(data)):
+        entries[f"case{k}_cut"] = [cut]
+        entries[f"case{k}_xor"] = [v for pair in xors for v in pair] or [-1]
+        try:
+            r = read_bytes(apply_damage(data, cut, xors))
+        except SessionFormatError:
+            entries[f"case{k}_refused"] = [1]
+            continue
+        entries[f"case{k}_damage"] = [v for d in r.damage
+                                      for v in (DAMAGE_KINDS.index(d.kind), d.offset, d.length, d.sequence)] or [-1]
+        entries[f"case{k}_counts"] = [len(r.session.samples), r.session.frame_count, len(r.chunks)]
+    write_text(os.path.join("session", DAMAGE_GOLDEN_NAME), entries, directory=os.path.dirname(directory),
+               header=f"Damaged copies of {PYTHON_GOLDEN_NAME} and what the Python reader finds in them "
+                      "(egomdm_train.session.write_golden).\n"
+                      "cut: file length kept (-1 = all); xor: position, mask pairs (-1 = none); "
+                      "damage: (kind index in SessionDamageKind order, offset, length, sequence) per finding "
+                      "(-1 = none); counts: samples, frames, intact chunks; refused: not a session.")
     return path
 
 

@@ -308,3 +308,22 @@ def test_bvh_path_through_retargeting():
     t, pos, rot, tracked = s.device_stream(0)
     assert np.all(np.linalg.norm(pos - joints[:, 15], axis=1) < 0.2)
     assert 1.0 < s.metadata.user_height < 2.2
+
+
+def test_damage_golden_is_current(tmp_path):
+    """Tests/Golden/session/damage.txt (checked finding by finding by the C# reader) matches this reader."""
+    (tmp_path / "session").mkdir()
+    S.write_golden(str(tmp_path / "session"))
+    for name in (S.DAMAGE_GOLDEN_NAME, S.PYTHON_GOLDEN_NAME):
+        with open(os.path.join(SESSION_GOLDEN, name), "rb") as committed, open(tmp_path / "session" / name, "rb") as fresh:
+            assert committed.read() == fresh.read(), name
+
+
+def test_load_cache_memory_maps_frame_arrays(tmp_path):
+    cache = _synthetic_cache()
+    path = tmp_path / "cache.npz"
+    np.savez(path, **{k: v for k, v in cache.items() if k != "meta"}, cond=np.zeros((210, 69), np.float32),
+             meta_json=np.array('{"sources": {}}'))
+    c = make_sessions.load_cache(str(path))
+    assert isinstance(c["joints"], np.memmap) and "cond" not in c and c["meta"] == {"sources": {}}
+    np.testing.assert_array_equal(c["joints"], cache["joints"])

@@ -63,5 +63,40 @@ namespace EgoMDM.Tests
             foreach (SessionChunkInfo c in r.Chunks) types.Add(SessionFormat.TypeName(c.Type));
             CollectionAssert.AreEqual(new[] { "META", "DEVS", "BODY", "DEVS", "DEVS", "BODY" }, types);
         }
+
+        [Test]
+        public void DamageFindingsMatchThePythonReader()
+        {
+            string golden = Path.Combine("session", "damage.txt");
+            if (!File.Exists(Path.Combine(GoldenFile.Directory, golden))) Assert.Ignore("run: cd Training~ && python3 -m egomdm_train.session --write-golden");
+            GoldenFile g = GoldenFile.Load(golden);
+            byte[] clean = File.ReadAllBytes(PathOf(SessionTestData.PythonGoldenName));
+            int cases = 0, refused = 0;
+            for (int k = 0; g.Has($"case{k}_cut"); k++, cases++)
+            {
+                int cut = (int)g.Scalar($"case{k}_cut");
+                byte[] data = new byte[cut < 0 ? clean.Length : cut];
+                Array.Copy(clean, data, data.Length);
+                double[] xor = g.Get($"case{k}_xor");
+                for (int i = 0; i + 1 < xor.Length; i += 2) data[(int)xor[i]] ^= (byte)xor[i + 1];
+                if (g.Has($"case{k}_refused"))
+                {
+                    Assert.Throws<SessionFormatException>(() => SessionReader.Read(data), "case " + k);
+                    refused++;
+                    continue;
+                }
+                SessionReadResult r = SessionReader.Read(data);
+                var found = new List<double>();
+                foreach (SessionDamage d in r.Damage) { found.Add((int)d.Kind); found.Add(d.Offset); found.Add(d.Length); found.Add(d.Sequence); }
+                if (found.Count == 0) found.Add(-1);
+                CollectionAssert.AreEqual(g.Get($"case{k}_damage"), found, $"case {k}: {string.Join("; ", r.Damage)}");
+                double[] counts = g.Get($"case{k}_counts");
+                Assert.AreEqual(counts[0], r.Session.samples.Length, "case " + k);
+                Assert.AreEqual(counts[1], r.Session.FrameCount, "case " + k);
+                Assert.AreEqual(counts[2], r.Chunks.Count, "case " + k);
+            }
+            Assert.GreaterOrEqual(cases, 30);
+            TestContext.WriteLine($"{cases} damaged files, {refused} refused, findings identical to Python's");
+        }
     }
 }
