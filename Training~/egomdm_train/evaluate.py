@@ -7,6 +7,7 @@ and the analytical IK, and reports the seed's metrics (metrics.py) as a Markdown
 ``--masking seed`` masks the controllers' positions with the contract's synthetic generator (one Pcg32 per
 clip, seeded ``--seed + clip index``, windows of 120) and also reports the hand error inside masked segments.
 Diffusion noise uses the same per-clip seed. A regression model gives one row whatever ``--steps`` says.
+The first row, ``ground-truth``, scores the ground truth against itself: the data's own Jitter, Skate and Ground.
 """
 from __future__ import annotations
 
@@ -106,19 +107,28 @@ def markdown_table(rows: Sequence[dict], masking: str) -> str:
     sep = "|---|---|" + "---|" * len(cols)
     lines = [head, sep]
     for r in rows:
-        k = "reg" if r["steps"] == 0 else str(r["steps"])
+        k = {0: "reg", -1: "-"}.get(r["steps"], str(r["steps"]))
         lines.append(f"| {r['model']} | {k} | " + " | ".join(_fmt(r["metrics"].get(c)) for c in cols) + " |")
     return "\n".join(lines)
 
 
 def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps: Sequence[int], masking: str,
         max_clips: Optional[int] = None, seed: int = 12345, predict: Optional[PredictFn] = None,
-        diversity_samples: int = 0, log=None) -> dict:
+        diversity_samples: int = 0, log=None, reference: bool = True) -> dict:
     """models: [(label, model)]. Returns the JSON-able report (rows, table, split, clips, frames)."""
     clips = clip_indices(data, split, max_clips)
     if not clips:
         raise ValueError(f"split {split!r} has no clips in this cache")
     rows = []
+    if reference:
+        # The data's own smoothness and floor contact: the 30 fps Bandai clips are interpolated to 60 fps, so the
+        # ground truth has non-zero Jitter/Skate/Ground that a prediction cannot be expected to beat.
+        ref = M.MetricAccumulator()
+        for c in clips:
+            s, n = int(data["clip_start"][c]), int(data["clip_len"][c])
+            gt = np.asarray(data["joints"][s:s + n], dtype=np.float64)
+            ref.add(gt, gt)
+        rows.append({"model": "ground-truth", "steps": -1, "metrics": {c: float(v) for c, v in ref.result().items()}})
     for label, model in models:
         res = evaluate_model(model, data, clips, steps, masking, seed, predict, diversity_samples, log=log)
         for k, m in res.items():

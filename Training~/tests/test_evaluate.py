@@ -61,8 +61,10 @@ def test_oracle_model_scores_zero_error(data):
     model = OracleModel(data)
     rep = E.run([("oracle", model)], data, "heldout", [2, 5], "none", predict=oracle_predict)
     assert rep["clips"] == 2 and rep["frames"] == 90
-    assert [r["steps"] for r in rep["rows"]] == [2, 5]
-    for r in rep["rows"]:
+    assert [r["steps"] for r in rep["rows"]] == [-1, 2, 5]
+    assert rep["rows"][0]["model"] == "ground-truth" and rep["rows"][0]["metrics"]["MPJPE"] == 0
+    assert rep["rows"][0]["metrics"]["Jitter"] > 0
+    for r in rep["rows"][1:]:
         m = r["metrics"]
         assert m["MPJPE"] < 1e-3 and m["HPE"] < 1e-3 and m["MPJVE"] < 0.1  # float32 cache: ~1e-5 m
     assert "| oracle | 5 |" in rep["table"]
@@ -72,7 +74,7 @@ def test_oracle_model_scores_zero_error(data):
 def test_masking_seed_reports_masked_hand_error_and_noisy_model_scores_worse(data):
     model = OracleModel(data, noise=0.02)
     rep = E.run([("noisy", model)], data, "heldout", [5], "seed", seed=3, predict=oracle_predict)
-    m = rep["rows"][0]["metrics"]
+    m = rep["rows"][1]["metrics"]
     assert m["MPJPE"] > 0.5
     assert "HPE (masked)" in rep["table"]
     # the masks come from the contract's generator with the per-clip seed
@@ -84,7 +86,7 @@ def test_regression_model_gives_one_row(data):
     model = OracleModel(data)
     model.mode = "regression"
     rep = E.run([("reg", model)], data, "heldout", [2, 5, 10], "none", predict=oracle_predict)
-    assert [r["steps"] for r in rep["rows"]] == [0]
+    assert [r["steps"] for r in rep["rows"]] == [-1, 0]
     assert "| reg | reg |" in rep["table"]
     assert all(c[1] is None for c in model.calls)
 
@@ -93,7 +95,7 @@ def test_diversity_of_a_deterministic_model_is_zero(data):
     model = OracleModel(data)
     rep = E.run([("o", model)], data, "heldout", [5], "none", predict=oracle_predict, diversity_samples=3,
                 max_clips=1)
-    assert rep["rows"][0]["metrics"]["Diversity"] == pytest.approx(0.0, abs=1e-9)
+    assert rep["rows"][1]["metrics"]["Diversity"] == pytest.approx(0.0, abs=1e-9)
 
 
 def test_cli_runs_a_real_untrained_checkpoint(data, tmp_path, capsys):
@@ -112,8 +114,8 @@ def test_cli_runs_a_real_untrained_checkpoint(data, tmp_path, capsys):
     assert E.main(["--model", str(ckpt), "--data", str(cache), "--steps", "1", "2", "--masking", "seed",
                    "--max-clips", "1", "--json", str(out)]) == 0
     rep = json.loads(out.read_text())
-    assert [r["steps"] for r in rep["rows"]] == [1, 2] and rep["clips"] == 1
-    assert np.isfinite(rep["rows"][0]["metrics"]["MPJPE"])
+    assert [r["steps"] for r in rep["rows"]] == [-1, 1, 2] and rep["clips"] == 1
+    assert np.isfinite(rep["rows"][1]["metrics"]["MPJPE"])
     assert "| tiny.pt | 2 |" in capsys.readouterr().out
 
 
