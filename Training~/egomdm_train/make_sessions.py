@@ -3,7 +3,7 @@ controllers would have reported, with the true body as ground truth.
 
     python3 -m egomdm_train.make_sessions --data Training~/cache/dataset-v1.npz --split heldout --out DIR \
         [--max-seconds S] [--max-total-seconds T] [--clips NAME ...] [--device-rate HZ]
-    python3 -m egomdm_train.make_sessions --bvh FILE.bvh [FILE.bvh ...] --skeleton bandai|cmu --out DIR
+    python3 -m egomdm_train.make_sessions --bvh FILE.bvh [FILE.bvh ...] [--skeleton auto|bandai|cmu] --out DIR
 
 The cache path reuses the devices the dataset synthesised (so sessions match what the model was evaluated
 on); the BVH path runs the same retargeting and device synthesis (retarget.py, devices.py) on the file.
@@ -126,17 +126,31 @@ def sessions_from_cache(cache: Dict[str, np.ndarray], split: Optional[int], name
             cache["clip_body"][i], tags, device_rate)
 
 
-def sessions_from_bvh(paths: Sequence[str], skeleton: str, max_seconds: Optional[float] = None,
+def detect_skeleton(clip) -> str:
+    """The skeleton map a BVH needs, from its joint names (Bandai's "Hips", CMU cgspeed's "hip")."""
+    names = set(clip.names())
+    if "Hips" in names and "UpperLeg_L" in names:
+        return "bandai"
+    if "hip" in names and "lThigh" in names:
+        return "cmu"
+    raise SystemExit("cannot tell the skeleton of this BVH (neither Bandai nor CMU joint names); pass --skeleton")
+
+
+def sessions_from_bvh(paths: Sequence[str], skeleton: str = "auto", max_seconds: Optional[float] = None,
                       device_rate: float = FPS, data_root: Optional[str] = None) -> Iterable:
     """Yields (file stem, Session) straight from BVH files through the dataset's retargeting and devices."""
     from . import dataset, devices, retarget
     from .bvh import load_bvh
     from .skeleton_map import load_skeleton_map
-    skel = load_skeleton_map(skeleton)
-    root_dir = os.path.join(data_root or dataset.DEFAULT_DATA_ROOT, dataset.DATASET_ROOTS.get(skeleton, skeleton))
-    reference = load_bvh(os.path.join(root_dir, skel.reference_clip))
+    maps, references = {}, {}
     for path in paths:
         clip = load_bvh(path)
+        name = detect_skeleton(clip) if skeleton == "auto" else skeleton
+        if name not in maps:
+            maps[name] = load_skeleton_map(name)
+            root_dir = os.path.join(data_root or dataset.DEFAULT_DATA_ROOT, dataset.DATASET_ROOTS.get(name, name))
+            references[name] = load_bvh(os.path.join(root_dir, maps[name].reference_clip))
+        skel, reference = maps[name], references[name]
         if skel.skip_frames and clip.num_frames > skel.skip_frames + 1:
             clip.motion = clip.motion[skel.skip_frames:]
         motion = retarget.retarget(clip, skel, reference, skel.source_fps(clip, path))
@@ -145,7 +159,7 @@ def sessions_from_bvh(paths: Sequence[str], skeleton: str, max_seconds: Optional
         joints, glob_rot = motion.fk()
         dev = devices.synthesize(joints, glob_rot, motion.offsets)
         stem = os.path.splitext(os.path.basename(path))[0]
-        tags = [("source", "bvh"), ("clip", stem), ("dataset", skeleton), ("licence", getattr(skel, "licence", ""))]
+        tags = [("source", "bvh"), ("clip", stem), ("dataset", name), ("licence", getattr(skel, "licence", ""))]
         yield safe_file_name(stem), build_session(dev, joints, motion.local_rot, motion.root, motion.offsets, tags, device_rate)
 
 
@@ -193,7 +207,7 @@ def main(argv=None) -> int:
     src = ap.add_mutually_exclusive_group(required=True)
     src.add_argument("--data", help="dataset cache (.npz) written by egomdm_train.dataset")
     src.add_argument("--bvh", nargs="+", help="BVH files to retarget")
-    ap.add_argument("--skeleton", default="bandai", help="skeleton map of the BVH files (bandai, cmu)")
+    ap.add_argument("--skeleton", default="auto", help="skeleton map of the BVH files: bandai, cmu, auto (from joint names)")
     ap.add_argument("--split", default="heldout", choices=("train", "heldout", "random-val", "all"))
     ap.add_argument("--clips", nargs="*", default=(), help="clip names from the cache (overrides --split)")
     ap.add_argument("--out", required=True, help="output folder")

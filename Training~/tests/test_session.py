@@ -299,7 +299,8 @@ def test_bvh_path_through_retargeting():
     path = os.path.join(BANDAI, name)
     if not os.path.exists(path):
         pytest.skip(name + " missing")
-    (stem, s), = list(make_sessions.sessions_from_bvh([path], "bandai", max_seconds=0.5))
+    (stem, s), = list(make_sessions.sessions_from_bvh([path], "auto", max_seconds=0.5))
+    assert s.metadata.tag("dataset") == "bandai"
     assert s.frame_count == 30 and len(s.samples) == 90
     joints = s.frames["joints"].astype(np.float64)
     fk, _ = body.fk(s.metadata.rest_offsets.astype(np.float64), s.frames["root"], s.frames["local_rot"])
