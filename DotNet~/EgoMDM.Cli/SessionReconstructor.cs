@@ -13,11 +13,13 @@ namespace EgoMDM.Cli
     {
         const double Lookahead = 1.0 / 60.0;
 
-        public static Reconstruction Run(string name, Session session, BodyTracker tracker, MaskingMode masking, ulong maskSeed,
+        /// <param name="seed">seeds both the evaluation mask and the diffusion noise of this session, as the
+        /// trainer's evaluate does per clip (it passes its --seed plus the clip's index)</param>
+        public static Reconstruction Run(string name, Session session, BodyTracker tracker, MaskingMode masking, ulong seed,
             params MetricAccumulator[] metrics)
         {
             BodyShape shape = ShapeOf(session);
-            tracker.Reset();
+            tracker.Reset(seed);
             tracker.SetShape(shape);
 
             double[] times = session.HasGroundTruth ? session.frameTimes : TickTimes(session);
@@ -39,7 +41,7 @@ namespace EgoMDM.Cli
 
             var left = new bool[frames];
             var right = new bool[frames];
-            ControllerMasking.Fill(masking, maskSeed, left, right);
+            ControllerMasking.Fill(masking, seed, left, right);
             tracker.SetTickOrigin(times[0]);
 
             foreach (MetricAccumulator m in metrics) m.BeginSequence();

@@ -11,7 +11,11 @@ namespace EgoMDM.Cli
         public const string Help =
             "  --model DIR     model folder with egomdm.json (default: the bundled Runtime/Models)\n" +
             "  --steps K       DDIM steps per frame, 1..1000 (default: the model's, 5)\n" +
-            "  --seed N        initial-noise seed (default 0)\n";
+            "  --seed N        seed of the diffusion noise and of --masking seed; session i of a list uses N + i,\n" +
+            "                  as the trainer's evaluate does per clip (default 12345)\n";
+
+        /// <summary>The trainer's evaluate default, so both sides draw the same masks and noise by default.</summary>
+        public const ulong DefaultSeed = 12345;
 
         public string Model;
         public int Steps;
@@ -21,7 +25,7 @@ namespace EgoMDM.Cli
         {
             Model = cl.String("model"),
             Steps = cl.Int(verb, "steps", 0, 1, 1000),
-            Seed = cl.ULong(verb, "seed", 0),
+            Seed = cl.ULong(verb, "seed", DefaultSeed),
         };
 
         public BodyTracker CreateTracker(OnnxMotionModel model)

@@ -48,13 +48,14 @@ namespace EgoMDM.Cli
             var perSession = new MetricAccumulator();
             var totals = new TrackerCounters();
             var written = new List<string>();
-            foreach (string file in files)
+            for (int index = 0; index < files.Count; index++)
             {
+                string file = files[index];
                 SessionReadResult read = SessionFiles.Read(file);
                 string name = SessionFiles.NameOf(file);
                 perSession.Clear();
                 var clock = System.Diagnostics.Stopwatch.StartNew();
-                Reconstruction rec = SessionReconstructor.Run(name, read.Session, tracker, masking, opt.Seed, perSession, overall);
+                Reconstruction rec = SessionReconstructor.Run(name, read.Session, tracker, masking, opt.Seed + (ulong)index, perSession, overall);
                 double seconds = clock.Elapsed.TotalSeconds;
                 if (rec.Frames == 0) { Console.Error.WriteLine($"skipped {file}: no head samples."); continue; }
                 string bvh = Path.Combine(outDir, name + ".bvh");

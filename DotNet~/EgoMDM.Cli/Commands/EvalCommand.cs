@@ -35,8 +35,10 @@ namespace EgoMDM.Cli
             var totals = new TrackerCounters();
             var perSession = new MetricAccumulator();
             int skipped = 0;
+            int index = 0;
             void EvaluateOne(string file)
             {
+                ulong seed = opt.Seed + (ulong)index++;
                 SessionReadResult read = SessionFiles.Read(file);
                 if (!read.Session.HasGroundTruth)
                 {
@@ -46,7 +48,7 @@ namespace EgoMDM.Cli
                 }
                 perSession.Clear();
                 // Overall numbers are means over all terms of all sessions (not of per-session means).
-                Reconstruction rec = SessionReconstructor.Run(SessionFiles.NameOf(file), read.Session, tracker, masking, opt.Seed, perSession, overall);
+                Reconstruction rec = SessionReconstructor.Run(SessionFiles.NameOf(file), read.Session, tracker, masking, seed, perSession, overall);
                 rows.Add(new MetricsReport.Row { Name = rec.Name, Metrics = perSession.Result(), Counters = rec.Counters });
                 totals = MetricsReport.Sum(totals, rec.Counters);
             }

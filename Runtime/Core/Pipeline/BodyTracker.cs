@@ -108,9 +108,13 @@ namespace EgoMDM.Core
         }
 
         /// <summary>A new session: recurrent state, noise stream, device history, poses and counters.</summary>
-        public void Reset()
+        public void Reset() => Reset(_sampler.NoiseSeed);
+
+        /// <summary>A new session whose initial noise comes from <paramref name="noiseSeed"/>.</summary>
+        public void Reset(ulong noiseSeed)
         {
-            _sampler.Restart();
+            _settings.noiseSeed = noiseSeed;
+            _sampler.Restart(noiseSeed);
             ResetInputs();
             _counters = default;
             _timings = default;

@@ -15,7 +15,7 @@ namespace EgoMDM.Core
         readonly MotionModelInfo _info;
         readonly DiffusionSchedule _schedule;
         readonly float[] _state, _nextState, _context, _noise, _normalised;
-        readonly ulong _seed;
+        ulong _seed;
         Pcg32 _rng;
         int _steps;
 
@@ -86,6 +86,15 @@ namespace EgoMDM.Core
             ResetState();
             _rng = new Pcg32(_seed);
         }
+
+        /// <summary>Like <see cref="Restart()"/> with a new noise seed (an evaluation gives each clip its own).</summary>
+        public void Restart(ulong noiseSeed)
+        {
+            _seed = noiseSeed;
+            Restart();
+        }
+
+        public ulong NoiseSeed => _seed;
 
         /// <summary>
         /// One tick: advances the recurrent state with <paramref name="condition"/> (69 floats) and writes the
