@@ -195,16 +195,18 @@ namespace EgoMDM.Core
         public int Update(double now)
         {
             if (!_clockStarted || !IsFinite(now)) return 0;
-            long due = DueTicks(now);
+            // In double: a wild timestamp must not overflow the tick arithmetic into an endless loop.
+            double due = System.Math.Floor((now - _clock.origin) * TickClock.Rate + 1e-9) - _clock.nextIndex + 1;
             if (due > _settings.maxCatchUpTicks)
             {
-                long skip = due - 1;
+                if (!(due < MaxTickIndex)) return 0;
+                long skip = (long)due - 1;
                 _clock.nextIndex += skip;
                 _counters.skippedTicks += skip;
                 _signals.Reset();
             }
             int ran = 0;
-            while (_clock.TryAdvance(now, out double t))
+            while (ran <= _settings.maxCatchUpTicks && _clock.TryAdvance(now, out double t))
             {
                 RunTick(t);
                 ran++;
@@ -212,12 +214,8 @@ namespace EgoMDM.Core
             return ran;
         }
 
-        long DueTicks(double now)
-        {
-            double first = _clock.NextTime;
-            if (!(now >= first)) return 0;
-            return (long)System.Math.Floor((now - _clock.origin) * TickClock.Rate + 1e-9) - _clock.nextIndex + 1;
-        }
+        /// <summary>Tick indices stay exact in double arithmetic below 2^52 (about 2.4 million years at 60 Hz).</summary>
+        const double MaxTickIndex = 4503599627370496.0;
 
         void RunTick(double t)
         {

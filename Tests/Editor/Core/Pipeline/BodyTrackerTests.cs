@@ -286,6 +286,20 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void AWildUpdateTimeNeitherHangsNorOverflows()
+        {
+            var tracker = Create();
+            Feed(tracker, 0.0, Walk(0.0));
+            tracker.Update(0.0);
+            Assert.AreEqual(0, tracker.Update(1e300), "beyond any representable tick: ignored");
+            Assert.AreEqual(0, tracker.Update(double.PositiveInfinity));
+            Assert.AreEqual(0, tracker.Update(-5.0), "before the clock: nothing due");
+            Assert.AreEqual(1, tracker.Update(1e6), "far but representable: skips to the newest tick");
+            Assert.AreEqual(1e6, tracker.CurrentTime, 1e-6);
+            AssertFinite(tracker.CurrentPose);
+        }
+
+        [Test]
         public void NoTickBeforeTheFirstHeadSample()
         {
             var tracker = Create();
