@@ -253,7 +253,7 @@ namespace EgoMDM.Tests
         public void SampleInterpolatesBetweenTicksAndKeepsBoneLengths()
         {
             var tracker = Create();
-            Assert.IsFalse(tracker.Sample(0.0, ref Unsafe()), "no pose before the first tick");
+            Assert.IsFalse(tracker.Sample(0.0, ref Scratch()), "no pose before the first tick");
             for (int i = 0; i < 4; i++) { Feed(tracker, i * Dt, Walk(i * Dt)); tracker.Update(i * Dt); }
             var pose = new BodyPose();
             double t2 = 2 * Dt, t3 = 3 * Dt;
@@ -270,7 +270,7 @@ namespace EgoMDM.Tests
         }
 
         static BodyPose _scratch;
-        static ref BodyPose Unsafe() => ref _scratch;
+        static ref BodyPose Scratch() => ref _scratch;
 
         [Test]
         public void FallingFarBehindSkipsToTheNewestTick()
