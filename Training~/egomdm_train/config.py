@@ -44,11 +44,11 @@ class TrainConfig:
     cache: str = "Training~/cache/dataset-v1.npz"
     window: int = 120
     burn_in: int = 60                # frames run without gradient before a window (state not from zeros)
-    batch: int = 64
+    batch: int = 32
     lr: float = 1e-3
     lr_min: float = 2e-5
     weight_decay: float = 1e-4
-    warmup_steps: int = 300
+    warmup_steps: int = 100
     total_steps: int = 200000        # cosine length when no time budget is given
     grad_clip: float = 1.0
     cond_noise: float = 0.01         # device-signal noise, in units of each signal's std (training only)
