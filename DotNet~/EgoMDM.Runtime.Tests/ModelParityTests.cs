@@ -20,6 +20,7 @@ namespace EgoMDM.Runtime.Tests
                 double d = Math.Abs(expected[i] - actual[i]);
                 if (!(d <= worst)) { worst = d; at = i; }
             }
+            TestContext.WriteLine($"{what}: worst |diff| {worst:E2}");
             Assert.That(worst, Is.LessThanOrEqualTo(Tolerance), $"{what}: worst |diff| {worst:E2} at element {at}");
         }
 
