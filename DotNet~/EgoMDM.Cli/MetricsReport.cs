@@ -19,17 +19,45 @@ namespace EgoMDM.Cli
         }
 
         static string F(double v) => v.ToString("0.00", CultureInfo.InvariantCulture);
+        static string F1(double v) => v.ToString("0.0", CultureInfo.InvariantCulture);
 
-        public static Table Table(IReadOnlyList<Row> rows, Row overall, string caption)
+        static readonly string[] Headers = { "frames", "MPJPE", "UPE", "LPE", "HPE", "RPE", "MPJVE", "Jitter", "Skate", "Ground", "HPE-masked" };
+        /// <summary>Below this console width the table is turned (metrics as rows, sessions as numbered columns).</summary>
+        public const int WideLayoutWidth = 130;
+
+        public static Table Table(IReadOnlyList<Row> rows, Row overall, string caption, int consoleWidth = 160)
         {
+            var all = new List<Row>(rows);
+            if (overall != null && rows.Count > 1) all.Add(overall);
             var table = new Table().Border(TableBorder.Rounded);
             table.Title = new TableTitle(caption);
-            table.AddColumn("session");
-            foreach (string h in new[] { "frames", "MPJPE", "UPE", "LPE", "HPE", "RPE", "MPJVE", "Jitter", "Skate", "Ground", "HPE-masked" })
-                table.AddColumn(new TableColumn(h).RightAligned());
-            foreach (Row r in rows) table.AddRow(Cells(r, false));
-            if (overall != null && rows.Count > 1) table.AddRow(Cells(overall, true));
-            table.Caption = new TableTitle("cm; MPJVE cm/s; Jitter 10^2 m/s^3; no alignment; 60 fps");
+            string units = "cm; MPJVE cm/s; Jitter 10^2 m/s^3; no alignment; 60 fps";
+            if (consoleWidth >= WideLayoutWidth)
+            {
+                table.AddColumn("session");
+                foreach (string h in Headers) table.AddColumn(new TableColumn(h).RightAligned());
+                for (int i = 0; i < all.Count; i++) table.AddRow(Cells(all[i], i == rows.Count));
+                table.Caption = new TableTitle(units);
+                return table;
+            }
+            table.AddColumn("metric");
+            var legend = new StringBuilder();
+            for (int i = 0; i < all.Count; i++)
+            {
+                bool isAll = i == rows.Count;
+                table.AddColumn(new TableColumn(isAll ? "[bold]all[/]" : "#" + (i + 1)).RightAligned());
+                if (!isAll) legend.Append(i == 0 ? "" : ", ").Append('#').Append(i + 1).Append(' ').Append(all[i].Name);
+            }
+            var cells = new string[all.Count][];
+            for (int i = 0; i < all.Count; i++) cells[i] = Cells(all[i], false);
+            for (int m = 0; m < Headers.Length; m++)
+            {
+                var row = new string[all.Count + 1];
+                row[0] = Headers[m];
+                for (int i = 0; i < all.Count; i++) row[i + 1] = cells[i][m + 1];
+                table.AddRow(row);
+            }
+            table.Caption = new TableTitle(Markup.Escape(legend.ToString()) + "\n" + units);
             return table;
         }
 
@@ -41,7 +69,7 @@ namespace EgoMDM.Cli
             {
                 bold ? "[bold]" + name + "[/]" : name,
                 m.frames.ToString(CultureInfo.InvariantCulture),
-                F(m.mpjpe), F(m.upe), F(m.lpe), F(m.hpe), F(m.rpe), F(m.mpjve), F(m.jitter), F(m.skate), F(m.ground),
+                F(m.mpjpe), F(m.upe), F(m.lpe), F(m.hpe), F(m.rpe), F1(m.mpjve), F1(m.jitter), F(m.skate), F(m.ground),
                 m.maskedHandTerms > 0 ? F(m.hpeMasked) : "-",
             };
             return cells;

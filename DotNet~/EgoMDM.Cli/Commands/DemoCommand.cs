@@ -79,7 +79,8 @@ namespace EgoMDM.Cli
             if (rows.Count > 0)
             {
                 var all = new MetricsReport.Row { Name = "all", Metrics = overall.Result(), Counters = totals };
-                Terminal.Out().Write(MetricsReport.Table(rows, all, $"EgoMDM demo, K = {k}, masking {ControllerMasking.Name(masking)}"));
+                IAnsiConsole console = Terminal.Out();
+                console.Write(MetricsReport.Table(rows, all, $"EgoMDM demo, K = {k}, masking {ControllerMasking.Name(masking)}", console.Profile.Width));
                 string json = Path.Combine(outDir, "metrics.json");
                 File.WriteAllText(json, MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed));
                 written.Add(json);

@@ -83,7 +83,8 @@ namespace EgoMDM.Cli
                 Console.Out.WriteLine(MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed));
             else
             {
-                Terminal.Out().Write(MetricsReport.Table(rows, all, $"EgoMDM, K = {k}, masking {ControllerMasking.Name(masking)}, {rows.Count} session(s)"));
+                IAnsiConsole console = Terminal.Out();
+                console.Write(MetricsReport.Table(rows, all, $"EgoMDM, K = {k}, masking {ControllerMasking.Name(masking)}, {rows.Count} session(s)", console.Profile.Width));
                 if (skipped > 0) Console.Out.WriteLine($"{skipped} session(s) without ground truth skipped.");
             }
             return ExitCode.Ok;
