@@ -1,3 +1,4 @@
+using System;
 using System.IO;
 using EgoMDM.Core;
 
@@ -8,13 +9,16 @@ namespace EgoMDM.Cli
     {
         public static void WriteBvh(string path, Reconstruction rec)
         {
-            string dir = Path.GetDirectoryName(Path.GetFullPath(path));
-            Directory.CreateDirectory(dir);
             try
             {
+                Directory.CreateDirectory(Path.GetDirectoryName(Path.GetFullPath(path)));
                 BvhWriter.WriteFile(path, rec.Shape, rec.Roots, rec.LocalRotations);
             }
             catch (IOException e)
+            {
+                throw CliError.Input($"{path}: cannot write ({e.Message}).");
+            }
+            catch (UnauthorizedAccessException e)
             {
                 throw CliError.Input($"{path}: cannot write ({e.Message}).");
             }
@@ -42,6 +46,10 @@ namespace EgoMDM.Cli
                 Filmstrip.Write(path, title, pred, truth, devices, tracked, heading);
             }
             catch (IOException e)
+            {
+                throw CliError.Input($"{path}: cannot write ({e.Message}).");
+            }
+            catch (UnauthorizedAccessException e)
             {
                 throw CliError.Input($"{path}: cannot write ({e.Message}).");
             }

@@ -56,6 +56,17 @@ namespace EgoMDM.Cli
                 Console.Error.WriteLine("egomdm: input error: " + e.Message);
                 return ExitCode.Input;
             }
+            catch (System.IO.IOException e)
+            {
+                // A file problem no verb anticipated (disk full, a path that vanished): still the user's to fix.
+                Console.Error.WriteLine("egomdm: input/output error: " + e.Message);
+                return ExitCode.Input;
+            }
+            catch (UnauthorizedAccessException e)
+            {
+                Console.Error.WriteLine("egomdm: permission denied: " + e.Message);
+                return ExitCode.Input;
+            }
         }
     }
 }

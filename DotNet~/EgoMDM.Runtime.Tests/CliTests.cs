@@ -116,6 +116,11 @@ namespace EgoMDM.Runtime.Tests
             StringAssert.Contains("not a readable session", e2);
             StringAssert.Contains("make_sessions", e2, "the message says how to get a session");
             Assert.AreEqual(ExitCode.Input, Run(out _, out _, "eval", Path.Combine(_dir, "nobody.egosession"), "--model", _model.Path));
+            // An output path under a regular file can never be created.
+            string blocked = Path.Combine(_dir, "walk.egosession", "sub", "x.bvh");
+            Assert.AreEqual(ExitCode.Input, Run(out _, out string e3, "reconstruct", Path.Combine(_dir, "walk.egosession"), "--out", blocked,
+                "--model", _model.Path, "--steps", "1"));
+            StringAssert.Contains("cannot write", e3);
         }
 
         [Test]
