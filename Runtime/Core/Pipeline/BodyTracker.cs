@@ -12,7 +12,8 @@ namespace EgoMDM.Core
     /// <para>Bad input, each with a fixed behaviour (counted in <see cref="Counters"/>):
     /// a sample with a NaN or infinite value is dropped and its device is untracked at the next tick;
     /// a zero quaternion is replaced by the device's previous rotation (identity before any);
-    /// a timestamp that repeats or goes back for its device is dropped;
+    /// a timestamp that repeats its device's newest, or goes back to or before the newest tick already run, is
+    /// dropped (older samples that arrive late but before their tick are used);
     /// a controller with no sample for <see cref="BodyTrackerSettings.deviceTimeout"/> is untracked;
     /// an untracked, invalid or vanished head holds the last pose (velocities restart when it returns);
     /// a head jump over <see cref="BodyTrackerSettings.teleportDistance"/> between two samples is a teleport:
@@ -152,7 +153,10 @@ namespace EgoMDM.Core
                 _invalidNextTick[d] = true;
                 return false;
             }
-            if (sample.timestamp <= _lastTimestamp[d])
+            // Within a frame samples may arrive in any order; only a repeat, or a sample older than a tick already
+            // run (it can no longer be used), is dropped.
+            bool late = sample.timestamp <= _lastTimestamp[d];
+            if (late && (sample.timestamp == _lastTimestamp[d] || (_poseCount > 0 && sample.timestamp <= _currentTime)))
             {
                 _counters.droppedOutOfOrder++;
                 return false;
@@ -165,6 +169,12 @@ namespace EgoMDM.Core
             }
             else s.rotation = Quat.NormalizeSafe(s.rotation);
 
+            if (late)
+            {
+                _resampler.Add(device, s);
+                _counters.acceptedSamples++;
+                return true;
+            }
             if (d == (int)Device.Head && s.isTracked)
             {
                 if (_hasSample[d] && Vec3.Distance(s.position, _lastPosition[d]) > _settings.teleportDistance)

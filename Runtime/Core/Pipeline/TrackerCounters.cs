@@ -10,7 +10,7 @@ namespace EgoMDM.Core
         public long acceptedSamples;
         /// <summary>Samples with a NaN or infinite position, rotation or timestamp (dropped).</summary>
         public long droppedNonFinite;
-        /// <summary>Samples whose timestamp repeats or goes back for their device (dropped).</summary>
+        /// <summary>Samples whose timestamp repeats their device's newest or goes back past a tick already run (dropped).</summary>
         public long droppedOutOfOrder;
         /// <summary>Samples with a zero quaternion (kept, with the device's previous rotation).</summary>
         public long zeroRotations;

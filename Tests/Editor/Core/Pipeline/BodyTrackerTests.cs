@@ -142,11 +142,33 @@ namespace EgoMDM.Tests
         {
             var tracker = Create();
             Feed(tracker, 1.0, Walk(1.0));
-            Assert.IsFalse(tracker.AddSample(Device.Head, new DevicePose(Walk(1.0), Facing, true, 1.0)));
-            Assert.IsFalse(tracker.AddSample(Device.Head, new DevicePose(Walk(0.9), Facing, true, 0.9)));
+            tracker.Update(1.0);
+            Assert.IsFalse(tracker.AddSample(Device.Head, new DevicePose(Walk(1.0), Facing, true, 1.0)), "repeat");
+            Assert.IsFalse(tracker.AddSample(Device.Head, new DevicePose(Walk(0.9), Facing, true, 0.9)), "before the tick already run");
             Assert.IsFalse(tracker.AddSample(Device.LeftController, new DevicePose(Vec3.Zero, Facing, true, 0.5)));
             Assert.IsTrue(tracker.AddSample(Device.Head, new DevicePose(Walk(1.01), Facing, true, 1.01)));
             Assert.AreEqual(3, tracker.Counters.droppedOutOfOrder);
+        }
+
+        [Test]
+        public void SamplesOfOneDeviceMayArriveOutOfOrderBeforeTheirTick()
+        {
+            var inOrder = Create();
+            var shuffled = Create();
+            // Without a fixed origin the first head sample to arrive would set it, and those differ here.
+            inOrder.SetTickOrigin(0.0);
+            shuffled.SetTickOrigin(0.0);
+            for (int frame = 0; frame < 20; frame++)
+            {
+                // Two head and controller samples per 60 Hz frame (120 Hz), the later one delivered first.
+                double a = frame / 60.0 + 0.002, b = a + 1.0 / 120.0;
+                Feed(inOrder, a, Walk(a)); Feed(inOrder, b, Walk(b));
+                Feed(shuffled, b, Walk(b)); Feed(shuffled, a, Walk(a));
+                inOrder.Update(b); shuffled.Update(b);
+            }
+            Assert.AreEqual(0, shuffled.Counters.droppedOutOfOrder);
+            Assert.AreEqual(inOrder.Counters.ticks, shuffled.Counters.ticks);
+            CollectionAssert.AreEqual(inOrder.LastCondition.ToArray(), shuffled.LastCondition.ToArray());
         }
 
         [Test]
