@@ -286,7 +286,7 @@ namespace EgoMDM.Core
             _previousTime = _poseCount > 0 ? _currentTime : t;
             _currentPose = pose;
             _currentTime = t;
-            _poseCount++;
+            if (_poseCount < 2) _poseCount++; // only "none, one, several" matters; never overflows
         }
 
         /// <summary>
