@@ -2,13 +2,6 @@ using System;
 
 namespace EgoMDM.Core
 {
-    /// <summary>How a model's denoiser is sampled (model.md): DDIM over the cosine schedule, or one regression call.</summary>
-    public enum MotionModelMode
-    {
-        Diffusion = 0,
-        Regression = 1,
-    }
-
     /// <summary>
     /// The parts of egomdm.json that the per-frame pipeline needs beside the two networks: sampling mode, the
     /// sample normalisation (x = x_norm * std + mean) and the default number of DDIM steps. Backends fill it from
