@@ -50,6 +50,18 @@ def timestep_features(t: torch.Tensor, dim: int) -> torch.Tensor:
     return torch.cat([torch.sin(args), torch.cos(args)], dim=-1)
 
 
+_COS_ARG0 = 0.008 / 1.008 * math.pi / 2
+
+
+def signal_scale(t: torch.Tensor) -> torch.Tensor:
+    """sqrt(alphaBar) of the cosine schedule at float step t [..., 1], in closed form (telescoped product,
+    model.md): the share of x_t that is signal. Scaling the denoiser's x_t input by it means a nearly pure
+    noise input (t near 999) reaches the network nearly zeroed, so per-frame noise cannot leak into x0 there;
+    written with Cos/Div so it exports as plain ops."""
+    arg = ((t + 1.0) / 1000.0 + 0.008) / 1.008 * (math.pi / 2)
+    return torch.clamp(torch.cos(arg) / math.cos(_COS_ARG0), 0.0, 1.0)
+
+
 class ResidualBlock(nn.Module):
     def __init__(self, width: int):
         super().__init__()
@@ -133,7 +145,7 @@ class EgoMDM(nn.Module):
     def denoise(self, x_t: torch.Tensor, t: torch.Tensor, ctx: torch.Tensor) -> torch.Tensor:
         """x_t [..., 125] normalised, t [..., 1] float step, ctx [..., C] -> x0 [..., 125] normalised."""
         temb = self.t_fc2(F.silu(self.t_fc1(timestep_features(t, self.cfg.temb))))
-        z = self.in_x(x_t) + temb + ctx
+        z = self.in_x(x_t * signal_scale(t)) + temb + ctx
         for block in self.blocks:
             z = block(z)
         return self.out(self.out_norm(z))

@@ -376,6 +376,11 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
             pred = model.regress(ctx)
         else:
             t = torch.randint(0, T, x0n.shape[:-1], device=dev)
+            if cfg.shared_t > 0:
+                # At runtime every frame is denoised at the same tau with its own noise; windows trained that
+                # way make the velocity term punish exactly the frame-to-frame noise leak that shows as jitter.
+                shared = torch.rand(t.shape[0], 1, device=dev) < cfg.shared_t
+                t = torch.where(shared, t[:, :1].expand_as(t), t)
             x_t = schedule.q_sample(x0n, t, torch.randn_like(x0n))
             pred = model.denoise(x_t, t.to(torch.float32).unsqueeze(-1), ctx)
         loss, main, vel = weighted_loss(pred, x0n, valid, w, cfg.loss.velocity)

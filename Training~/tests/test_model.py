@@ -153,3 +153,17 @@ def test_load_model_from_run_folder(tmp_path):
     np.testing.assert_array_equal(predict_sequence(loaded, cond, 5, 3), predict_sequence(m, cond, 5, 3))
     with pytest.raises(FileNotFoundError):
         load_model(str(tmp_path / "missing"))
+
+
+def test_signal_scale_is_sqrt_alphabar_and_mutes_pure_noise():
+    from egomdm_train.diffusion import cosine_alphabar
+    from egomdm_train.model import signal_scale
+    t = torch.arange(1000, dtype=torch.float32).unsqueeze(-1)
+    np.testing.assert_allclose(signal_scale(t)[:, 0].numpy(), np.sqrt(cosine_alphabar()), atol=1e-4)
+    m = _model()
+    ctx = torch.randn(2, m.ctx_dim)
+    t999 = torch.full((2, 1), 999.0)
+    with torch.no_grad():
+        a = m.denoise(torch.randn(2, 125), t999, ctx)
+        b = m.denoise(torch.randn(2, 125) * 5, t999, ctx)
+    torch.testing.assert_close(a, b, rtol=0, atol=1e-6)
