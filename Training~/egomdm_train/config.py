@@ -34,7 +34,7 @@ class LossConfig:
     positions: float = 2.0           # joints relative to the pelvis
     wrist_in_ctrl: float = 1.0
     twist: float = 0.5
-    velocity: float = 2.0            # frame-to-frame differences of the prediction vs ground truth
+    velocity: float = 8.0            # frame-to-frame differences of the prediction vs ground truth
 
 
 @dataclass
@@ -51,7 +51,7 @@ class TrainConfig:
     warmup_steps: int = 100
     total_steps: int = 200000        # cosine length when no time budget is given
     grad_clip: float = 1.0
-    shared_t: float = 0.5            # share of windows whose frames all get one diffusion step (as at runtime)
+    shared_t: float = 1.0            # share of windows whose frames all get one diffusion step (as at runtime)
     cond_noise: float = 0.01         # device-signal noise, in units of each signal's std (training only)
     mask_seed: int = 12345           # masking generator seed = f(mask_seed, epoch, window)
     checkpoint_minutes: float = 5.0
