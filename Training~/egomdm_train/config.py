@@ -22,6 +22,7 @@ class ModelConfig:
     blocks: int = 2                  # denoiser residual blocks
     temb: int = 64                   # sinusoidal timestep features
     temb_hidden: int = 128
+    input_scaling: str = "sqrt_alphabar"  # x_t input scaled by sqrt(alphaBar(t)); "none" = checkpoints before it
 
 
 @dataclass

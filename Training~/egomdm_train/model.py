@@ -145,7 +145,9 @@ class EgoMDM(nn.Module):
     def denoise(self, x_t: torch.Tensor, t: torch.Tensor, ctx: torch.Tensor) -> torch.Tensor:
         """x_t [..., 125] normalised, t [..., 1] float step, ctx [..., C] -> x0 [..., 125] normalised."""
         temb = self.t_fc2(F.silu(self.t_fc1(timestep_features(t, self.cfg.temb))))
-        z = self.in_x(x_t * signal_scale(t)) + temb + ctx
+        if self.cfg.input_scaling == "sqrt_alphabar":
+            x_t = x_t * signal_scale(t)
+        z = self.in_x(x_t) + temb + ctx
         for block in self.blocks:
             z = block(z)
         return self.out(self.out_norm(z))

@@ -76,7 +76,12 @@ def load_checkpoint(path: str) -> dict:
 
 
 def model_from_checkpoint(ckpt: dict) -> EgoMDM:
-    cfg = config_from_dict(ckpt["config"])
+    values = dict(ckpt["config"])
+    # Checkpoints saved before the option existed: the input scaling arrived together with "shared_t", so that
+    # key tells whether the weights were trained with it.
+    legacy = "sqrt_alphabar" if "shared_t" in values else "none"
+    values["model"] = {"input_scaling": legacy, **values.get("model", {})}
+    cfg = config_from_dict(values)
     model = EgoMDM(cfg.model)
     model.load_state_dict(ckpt["model"])
     model.eval()

@@ -167,3 +167,19 @@ def test_signal_scale_is_sqrt_alphabar_and_mutes_pure_noise():
         a = m.denoise(torch.randn(2, 125), t999, ctx)
         b = m.denoise(torch.randn(2, 125) * 5, t999, ctx)
     torch.testing.assert_close(a, b, rtol=0, atol=1e-6)
+
+
+def test_checkpoints_from_before_input_scaling_load_unscaled(tmp_path):
+    from egomdm_train.config import TrainConfig, to_dict
+    m = _model()
+    cfg = to_dict(TrainConfig())
+    cfg["model"] = dict(m.cfg.__dict__)
+    del cfg["model"]["input_scaling"]
+    torch.save({"config": cfg, "model": m.state_dict()}, tmp_path / "mid.pt")   # scaling, before the key
+    assert load_model(str(tmp_path / "mid.pt")).cfg.input_scaling == "sqrt_alphabar"
+    del cfg["shared_t"]
+    torch.save({"config": cfg, "model": m.state_dict()}, tmp_path / "old.pt")
+    assert load_model(str(tmp_path / "old.pt")).cfg.input_scaling == "none"
+    cfg["model"] = dict(m.cfg.__dict__)
+    torch.save({"config": cfg, "model": m.state_dict()}, tmp_path / "new.pt")
+    assert load_model(str(tmp_path / "new.pt")).cfg.input_scaling == "sqrt_alphabar"
