@@ -78,6 +78,16 @@ namespace EgoMDM.Cli
             return n;
         }
 
+        public float Float(string verb, string name, float fallback, float min, float max)
+        {
+            if (!_values.TryGetValue(name, out string v)) return fallback;
+            if (!float.TryParse(v, NumberStyles.Float, CultureInfo.InvariantCulture, out float f) || !float.IsFinite(f))
+                throw CliError.Usage($"{verb}: --{name} must be a number, got '{v}'.");
+            if (f < min || f > max)
+                throw CliError.Usage($"{verb}: --{name} must be between {min.ToString(CultureInfo.InvariantCulture)} and {max.ToString(CultureInfo.InvariantCulture)}, got {v}.");
+            return f;
+        }
+
         public string Choice(string verb, string name, string fallback, params string[] choices)
         {
             string v = String(name, fallback);

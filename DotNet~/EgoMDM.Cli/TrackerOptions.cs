@@ -4,15 +4,17 @@ using EgoMDM.Onnx;
 
 namespace EgoMDM.Cli
 {
-    /// <summary>Options shared by the verbs that run the model: --model, --steps, --seed.</summary>
+    /// <summary>Options shared by the verbs that run the model: --model, --steps, --seed, --noise-refresh.</summary>
     public sealed class TrackerOptions
     {
-        public static readonly string[] Valued = { "model", "steps", "seed" };
+        public static readonly string[] Valued = { "model", "steps", "seed", "noise-refresh" };
         public const string Help =
             "  --model DIR     model folder with egomdm.json (default: the bundled Runtime/Models)\n" +
             "  --steps K       DDIM steps per frame, 1..1000 (default: the model's, 5)\n" +
             "  --seed N        seed of the diffusion noise and of --masking seed; session i of a list uses N + i,\n" +
-            "                  as the trainer's evaluate does per clip (default 12345)\n";
+            "                  as the trainer's evaluate does per clip (default 12345)\n" +
+            "  --noise-refresh R  share of the diffusion noise redrawn each frame, 0..1: 0 keeps one draw per\n" +
+            "                  session (temporally coherent, default), 1 draws independent noise per frame\n";
 
         /// <summary>The trainer's evaluate default, so both sides draw the same masks and noise by default.</summary>
         public const ulong DefaultSeed = 12345;
@@ -20,12 +22,14 @@ namespace EgoMDM.Cli
         public string Model;
         public int Steps;
         public ulong Seed;
+        public float NoiseRefresh;
 
         public static TrackerOptions From(string verb, CommandLine cl) => new TrackerOptions
         {
             Model = cl.String("model"),
             Steps = cl.Int(verb, "steps", 0, 1, 1000),
             Seed = cl.ULong(verb, "seed", DefaultSeed),
+            NoiseRefresh = cl.Float(verb, "noise-refresh", 0f, 0f, 1f),
         };
 
         public BodyTracker CreateTracker(OnnxMotionModel model)
@@ -33,6 +37,7 @@ namespace EgoMDM.Cli
             var settings = BodyTrackerSettings.Default;
             settings.samplingSteps = Steps > 0 ? Steps : model.Info.DefaultSamplingSteps;
             settings.noiseSeed = Seed;
+            settings.noiseRefresh = NoiseRefresh;
             return new BodyTracker(model, model, model.Info, settings);
         }
 

@@ -55,16 +55,28 @@ namespace EgoMDM.Runtime.Tests
         [Test]
         public void TenFrameDdimSequenceMatchesTheTrainer()
         {
+            AssertSequenceMatches("seq", 0f);
+        }
+
+        [Test]
+        public void TenFrameDdimSequenceWithPartlyRefreshedNoiseMatchesTheTrainer()
+        {
+            GoldenFile g = BundledModel.GoldenOrIgnore("model.txt");
+            AssertSequenceMatches("seqmix", (float)g.Scalar("seqmix_refresh"));
+        }
+
+        static void AssertSequenceMatches(string prefix, float noiseRefresh)
+        {
             string folder = BundledModel.ModelFolderOrIgnore();
             GoldenFile g = BundledModel.GoldenOrIgnore("model.txt");
             using var model = OnnxMotionModel.Load(folder);
-            var sampler = new MotionSampler(model, model, model.Info, 5, 7);
+            var sampler = new MotionSampler(model, model, model.Info, 5, 7) { NoiseRefresh = noiseRefresh };
             var x = new float[SampleLayout.Size];
             for (int i = 0; i < 10; i++)
             {
                 sampler.Step(g.GetFloats("seq_cond_" + i), x);
-                AssertClose(g.GetFloats("seq_x0_" + i), sampler.LastNormalisedSample, "seq_x0_" + i);
-                if (g.Has("seq_x_" + i)) AssertClose(g.GetFloats("seq_x_" + i), x, "seq_x_" + i);
+                AssertClose(g.GetFloats(prefix + "_x0_" + i), sampler.LastNormalisedSample, prefix + "_x0_" + i);
+                AssertClose(g.GetFloats(prefix + "_x_" + i), x, prefix + "_x_" + i);
             }
         }
     }

@@ -63,10 +63,13 @@ def _is_regression(model) -> bool:
 
 def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], steps: Sequence[int], masking: str,
                    seed: int = 12345, predict: Optional[PredictFn] = None, diversity_samples: int = 0,
-                   ik_settings: Optional[S.IkSettings] = None, log=None) -> Dict[int, Dict[str, float]]:
+                   ik_settings: Optional[S.IkSettings] = None, log=None,
+                   noise_refresh: float = 0.0) -> Dict[int, Dict[str, float]]:
     """{K: metrics} over ``clips``; K = 0 for a regression model (one call, no steps)."""
     if predict is None:
-        from .sampling import predict_sequence as predict
+        from functools import partial
+        from .sampling import predict_sequence
+        predict = partial(predict_sequence, noise_refresh=noise_refresh)
     from .masking import apply_mask
     steps = [0] if _is_regression(model) else [int(k) for k in steps]
     acc = {k: M.MetricAccumulator() for k in steps}
@@ -114,7 +117,7 @@ def markdown_table(rows: Sequence[dict], masking: str) -> str:
 
 def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps: Sequence[int], masking: str,
         max_clips: Optional[int] = None, seed: int = 12345, predict: Optional[PredictFn] = None,
-        diversity_samples: int = 0, log=None, reference: bool = True) -> dict:
+        diversity_samples: int = 0, log=None, reference: bool = True, noise_refresh: float = 0.0) -> dict:
     """models: [(label, model)]. Returns the JSON-able report (rows, table, split, clips, frames)."""
     clips = clip_indices(data, split, max_clips)
     if not clips:
@@ -130,11 +133,13 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
             ref.add(gt, gt)
         rows.append({"model": "ground-truth", "steps": -1, "metrics": {c: float(v) for c, v in ref.result().items()}})
     for label, model in models:
-        res = evaluate_model(model, data, clips, steps, masking, seed, predict, diversity_samples, log=log)
+        res = evaluate_model(model, data, clips, steps, masking, seed, predict, diversity_samples, log=log,
+                             noise_refresh=noise_refresh)
         for k, m in res.items():
             rows.append({"model": label, "steps": k, "metrics": {c: float(v) for c, v in m.items()}})
     frames = int(sum(int(data["clip_len"][c]) for c in clips))
     return {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
+            "noise_refresh": noise_refresh,
             "rows": rows, "table": markdown_table(rows, masking)}
 
 
@@ -150,6 +155,8 @@ def main(argv=None) -> int:
     ap.add_argument("--max-clips", type=int, default=None)
     ap.add_argument("--seed", type=int, default=12345)
     ap.add_argument("--diversity", type=int, default=0, help="samples per input for Diversity (seed: 16); 0 = off")
+    ap.add_argument("--noise-refresh", type=float, default=0.0,
+                    help="share of the DDIM noise redrawn per frame: 0 one coherent draw (default), 1 independent")
     ap.add_argument("--json", default=None)
     a = ap.parse_args(argv)
 
@@ -165,7 +172,7 @@ def main(argv=None) -> int:
         if hasattr(m, "eval"):
             m.eval()
     report = run(models, data, a.split, a.steps, a.masking, a.max_clips, a.seed, diversity_samples=a.diversity,
-                 log=lambda s: print(s, file=sys.stderr, flush=True))
+                 log=lambda s: print(s, file=sys.stderr, flush=True), noise_refresh=a.noise_refresh)
     print(f"split {report['split']}, masking {report['masking']}, {report['clips']} clips, "
           f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min)\n")
     print(report["table"])

@@ -31,6 +31,7 @@ def write_schedule(out_dir: str = GOLDEN_DIR) -> str:
 SEQ_FRAMES = 10
 SEQ_SEED = 7
 SEQ_STEPS = 5
+SEQ_MIX_REFRESH = 0.5
 
 
 def golden_sequence_cond(model, frames: int = SEQ_FRAMES) -> np.ndarray:
@@ -62,21 +63,26 @@ def write_model_golden(model, out_dir: str = GOLDEN_DIR) -> str:
     entries = {"cond": cond, "h": h, "ctx": ctx[0].numpy(), "h_out": h_out[0].numpy(), "x_t": x_t, "t": t,
                "x0": x0[0].numpy()}
     seq = golden_sequence_cond(model)
-    noise = frame_noise(SEQ_SEED, SEQ_FRAMES)
-    state = torch.zeros(1, model.hidden)
-    for i in range(SEQ_FRAMES):
-        c, state = model.encoder_step(torch.from_numpy(seq[i])[None], state)
-        if model.mode == "regression":
-            x0n = model.regress(c)
-        else:
-            x0n = ddim_sample(lambda x, tt: model.denoise(x, tt, c), torch.from_numpy(noise[i])[None], SEQ_STEPS)
-        entries[f"seq_cond_{i}"] = seq[i]
-        entries[f"seq_x0_{i}"] = x0n[0].numpy()
-        entries[f"seq_x_{i}"] = model.denormalise_x(x0n)[0].numpy()
+    # Two runs of the same inputs: "seq" with the default temporally coherent noise (refresh 0: one draw
+    # reused), "seqmix" with SEQ_MIX_REFRESH, which exercises the float32 noise recursion of model.md.
+    for prefix, refresh in (("seq", 0.0), ("seqmix", SEQ_MIX_REFRESH)):
+        noise = frame_noise(SEQ_SEED, SEQ_FRAMES, refresh)
+        state = torch.zeros(1, model.hidden)
+        for i in range(SEQ_FRAMES):
+            c, state = model.encoder_step(torch.from_numpy(seq[i])[None], state)
+            if model.mode == "regression":
+                x0n = model.regress(c)
+            else:
+                x0n = ddim_sample(lambda x, tt: model.denoise(x, tt, c), torch.from_numpy(noise[i])[None], SEQ_STEPS)
+            if prefix == "seq":
+                entries[f"seq_cond_{i}"] = seq[i]
+            entries[f"{prefix}_x0_{i}"] = x0n[0].numpy()
+            entries[f"{prefix}_x_{i}"] = model.denormalise_x(x0n)[0].numpy()
+    entries["seqmix_refresh"] = [SEQ_MIX_REFRESH]
     header = (f"Exported model ({model.mode}, hidden {model.hidden}, ctx {model.ctx_dim}) on fixed inputs; "
               f"written by Training~/egomdm_train/golden_model.py with the export.\n"
-              f"seq: state from zeros, noise Pcg32({SEQ_SEED}) 125 gaussians per frame, DDIM K={SEQ_STEPS}; "
-              f"seq_x0 normalised, seq_x de-normalised.")
+              f"seq: state from zeros, noise Pcg32({SEQ_SEED}) 125 gaussians per frame, coherent with refresh 0 "
+              f"(seqmix: refresh {SEQ_MIX_REFRESH}), DDIM K={SEQ_STEPS}; *_x0 normalised, *_x de-normalised.")
     return write_golden("model.txt", entries, header=header, directory=out_dir)
 
 

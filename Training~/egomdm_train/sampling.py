@@ -61,9 +61,20 @@ def pcg32_gaussians(seed: int, count: int) -> np.ndarray:
     return np.sqrt(-2.0 * np.log(1.0 - u1)) * np.cos(2.0 * np.pi * u2)
 
 
-def frame_noise(seed: int, frames: int) -> np.ndarray:
-    """Initial DDIM noise [frames, 125] float32, frame after frame from one Pcg32(seed)."""
-    return pcg32_gaussians(seed, frames * X_DIM).astype(np.float32).reshape(frames, X_DIM)
+def frame_noise(seed: int, frames: int, refresh: float = 0.0) -> np.ndarray:
+    """Initial DDIM noise [frames, 125] float32: fresh draws e_t frame after frame from one Pcg32(seed), made
+    temporally coherent (model.md): n_0 = e_0, n_t = sqrt(1 - r) n_{t-1} + sqrt(r) e_t in float32, exactly as
+    the C# MotionSampler. r = 0 (default) reuses n_0 on every frame; r = 1 gives independent noise per frame."""
+    fresh = pcg32_gaussians(seed, frames * X_DIM).astype(np.float32).reshape(frames, X_DIM)
+    r = min(max(float(refresh), 0.0), 1.0) if np.isfinite(refresh) else 0.0
+    if r == 1.0 or frames == 0:
+        return fresh
+    keep, new = np.float32(np.sqrt(1.0 - r)), np.float32(np.sqrt(r))
+    out = np.empty_like(fresh)
+    out[0] = fresh[0]
+    for t in range(1, frames):
+        out[t] = keep * out[t - 1] + new * fresh[t]
+    return out
 
 
 def load_checkpoint(path: str) -> dict:
@@ -108,10 +119,11 @@ def load_model(path: str) -> EgoMDM:
 
 @torch.no_grad()
 def predict_sequence(model: EgoMDM, cond: np.ndarray, steps: Optional[int] = DEFAULT_STEPS,
-                     seed: int = 0) -> np.ndarray:
+                     seed: int = 0, noise_refresh: float = 0.0) -> np.ndarray:
     """cond [n, 69] (already masked) -> de-normalised x0 [n, 125] float32.
 
-    Diffusion: DDIM with ``steps`` steps from Pcg32(seed) noise; regression: one call with x = 0, t = 0.
+    Diffusion: DDIM with ``steps`` steps from Pcg32(seed) noise, temporally coherent by ``noise_refresh``
+    (see ``frame_noise``); regression: one call with x = 0, t = 0.
     """
     cond = np.asarray(cond, dtype=np.float32)
     if cond.ndim != 2 or cond.shape[1] != 69:
@@ -127,7 +139,7 @@ def predict_sequence(model: EgoMDM, cond: np.ndarray, steps: Optional[int] = DEF
         xn = model.regress(ctx)
     else:
         k = DEFAULT_STEPS if steps is None else int(steps)
-        noise = torch.from_numpy(frame_noise(seed, n)).to(device)
+        noise = torch.from_numpy(frame_noise(seed, n, noise_refresh)).to(device)
         xn = ddim_sample(lambda x, t: model.denoise(x, t, ctx), noise, k, _ALPHABAR)
     return model.denormalise_x(xn).cpu().numpy().astype(np.float32)
 

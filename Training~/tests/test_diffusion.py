@@ -119,4 +119,25 @@ def test_frame_noise_is_frame_after_frame_and_agrees_with_the_trainers_pcg32():
     from egomdm_train.rng import Pcg32
     rng = Pcg32(7)
     ref = np.array([rng.next_gaussian() for _ in range(3 * 125)], dtype=np.float32).reshape(3, 125)
-    np.testing.assert_array_equal(frame_noise(7, 3), ref)
+    np.testing.assert_array_equal(frame_noise(7, 3, refresh=1.0), ref)
+
+
+def test_coherent_frame_noise_reuses_the_first_draw_and_mixes_by_the_documented_recursion():
+    from egomdm_train.rng import Pcg32
+    rng = Pcg32(7)
+    fresh = np.array([rng.next_gaussian() for _ in range(4 * 125)], dtype=np.float32).reshape(4, 125)
+    frozen = frame_noise(7, 4)                     # default refresh 0: one draw for every frame
+    for t in range(4):
+        np.testing.assert_array_equal(frozen[t], fresh[0])
+    r = 0.3
+    mixed = frame_noise(7, 4, refresh=r)
+    expect = fresh[0].copy()
+    np.testing.assert_array_equal(mixed[0], expect)
+    for t in range(1, 4):
+        # independent reference in float64, compared at float32 precision
+        expect = np.sqrt(1 - r) * expect.astype(np.float64) + np.sqrt(r) * fresh[t].astype(np.float64)
+        np.testing.assert_allclose(mixed[t], expect, rtol=0, atol=1e-5)
+        expect = mixed[t]
+    # unit variance is kept: over many frames the marginal std stays about 1
+    long = frame_noise(11, 400, refresh=0.5)
+    assert 0.9 < float(long[200:].std()) < 1.1

@@ -106,8 +106,8 @@ def test_normalisation_stats_keep_mask_flags_raw_and_floor_std():
 def test_predict_sequence_is_the_online_frame_by_frame_run():
     m = _model()
     cond = _cond(12)
-    out = predict_sequence(m, cond, steps=5, seed=7)
-    noise = torch.from_numpy(frame_noise(7, 12))
+    out = predict_sequence(m, cond, steps=5, seed=7, noise_refresh=0.5)
+    noise = torch.from_numpy(frame_noise(7, 12, 0.5))
     h = torch.zeros(1, m.hidden)
     with torch.no_grad():
         for t in range(12):

@@ -55,6 +55,7 @@ namespace EgoMDM.Core
         {
             int steps = settings.samplingSteps > 0 ? settings.samplingSteps : (info != null ? info.DefaultSamplingSteps : 5);
             _sampler = new MotionSampler(encoder, denoiser, info, steps, settings.noiseSeed);
+            _sampler.NoiseRefresh = settings.noiseRefresh;
             _settings = settings;
             if (!(_settings.teleportDistance > 0f)) _settings.teleportDistance = BodyTrackerSettings.DefaultTeleportDistance;
             if (!(_settings.deviceTimeout > 0.0)) _settings.deviceTimeout = BodyTrackerSettings.DefaultDeviceTimeout;

@@ -10,6 +10,9 @@ namespace EgoMDM.Core
         public int samplingSteps;
         /// <summary>Seed of the initial-noise stream (one Pcg32, 125 gaussians per tick).</summary>
         public ulong noiseSeed;
+        /// <summary>Share of the initial noise redrawn each tick, 0..1 (0, the default: one draw per session,
+        /// temporally coherent; 1: independent per frame). See <see cref="MotionSampler.NoiseRefresh"/>.</summary>
+        public float noiseRefresh;
         public IkSettings ik;
         /// <summary>The user's rest skeleton; an invalid one is replaced by <see cref="BodyShape.Default"/>.</summary>
         public BodyShape shape;
@@ -30,6 +33,7 @@ namespace EgoMDM.Core
         {
             samplingSteps = 0,
             noiseSeed = 0,
+            noiseRefresh = 0f,
             ik = IkSettings.Default,
             shape = shape,
             teleportDistance = DefaultTeleportDistance,

@@ -6,7 +6,8 @@ namespace EgoMDM.Core
     /// The model half of a tick: condition -> recurrent step -> K DDIM steps (or one regression call) -> the
     /// de-normalised 125-float sample. Owns the recurrent state and the noise stream, so a sequence of ticks
     /// reproduces the trainer's predict_sequence exactly (noise from one continuing <see cref="Pcg32"/>,
-    /// frame after frame). Every buffer is allocated once here; <see cref="Step"/> allocates nothing.
+    /// frame after frame, made temporally coherent by <see cref="NoiseRefresh"/>: model.md).
+    /// Every buffer is allocated once here; <see cref="Step"/> allocates nothing.
     /// </summary>
     public sealed class MotionSampler
     {
@@ -15,6 +16,10 @@ namespace EgoMDM.Core
         readonly MotionModelInfo _info;
         readonly DiffusionSchedule _schedule;
         readonly float[] _state, _nextState, _context, _noise, _normalised;
+        // The initial DDIM noise carried from tick to tick, and this tick's fresh draw.
+        readonly float[] _coherentNoise, _freshNoise;
+        bool _hasNoise;
+        float _noiseRefresh;
         ulong _seed;
         Pcg32 _rng;
         int _steps;
@@ -31,6 +36,17 @@ namespace EgoMDM.Core
         {
             get => _steps;
             set => _steps = DdimTimesteps.ClampSteps(value, _schedule.Steps);
+        }
+
+        /// <summary>
+        /// Share of the initial noise's variance drawn afresh each tick, in [0, 1] (model.md, "Temporally coherent
+        /// noise"): 0 (default) keeps one noise draw for the whole session, so consecutive frames are samples of
+        /// one smooth trajectory instead of independent draws that flicker; 1 draws independent noise per frame.
+        /// </summary>
+        public float NoiseRefresh
+        {
+            get => _noiseRefresh;
+            set => _noiseRefresh = float.IsFinite(value) ? Math.Clamp(value, 0f, 1f) : 0f;
         }
 
         /// <summary>The recurrent state after the last step (zeros after a reset).</summary>
@@ -65,6 +81,8 @@ namespace EgoMDM.Core
             _nextState = new float[encoder.StateSize];
             _context = new float[encoder.ContextSize];
             _noise = new float[SampleLayoutSize];
+            _coherentNoise = new float[SampleLayoutSize];
+            _freshNoise = new float[SampleLayoutSize];
             _normalised = new float[SampleLayoutSize];
             _seed = noiseSeed;
             _rng = new Pcg32(noiseSeed);
@@ -85,6 +103,7 @@ namespace EgoMDM.Core
         {
             ResetState();
             _rng = new Pcg32(_seed);
+            _hasNoise = false;
         }
 
         /// <summary>Like <see cref="Restart()"/> with a new noise seed (an evaluation gives each clip its own).</summary>
@@ -113,7 +132,9 @@ namespace EgoMDM.Core
 
             // The noise is drawn for every tick, also for regression models, so that switching modes or K does
             // not shift the stream relative to the trainer's frame index.
-            DdimSampler.FillNoise(ref _rng, _noise);
+            DdimSampler.FillNoise(ref _rng, _freshNoise);
+            MixCoherentNoise();
+            _coherentNoise.AsSpan().CopyTo(_noise); // DDIM overwrites its noise buffer with x_t
             if (_info.Mode == MotionModelMode.Regression)
                 DdimSampler.Regress(_denoiser, _context, _noise, _normalised);
             else
@@ -128,6 +149,21 @@ namespace EgoMDM.Core
                 float v = _normalised[i];
                 sample[i] = float.IsFinite(v) ? v * std[i] + mean[i] : mean[i];
             }
+        }
+
+        /// <summary>n_t = sqrt(1 - r) n_{t-1} + sqrt(r) e_t in float arithmetic (the trainer does the same in
+        /// float32), with n_0 = e_0 after a restart; r = 0 keeps n_0 bit for bit.</summary>
+        void MixCoherentNoise()
+        {
+            if (!_hasNoise)
+            {
+                _freshNoise.AsSpan().CopyTo(_coherentNoise);
+                _hasNoise = true;
+                return;
+            }
+            float keep = (float)Math.Sqrt(1.0 - _noiseRefresh), fresh = (float)Math.Sqrt(_noiseRefresh);
+            for (int i = 0; i < SampleLayoutSize; i++)
+                _coherentNoise[i] = keep * _coherentNoise[i] + fresh * _freshNoise[i];
         }
 
         static bool AllFinite(float[] a)

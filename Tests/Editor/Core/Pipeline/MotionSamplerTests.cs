@@ -33,16 +33,65 @@ namespace EgoMDM.Tests
         }
 
         [Test]
-        public void NoiseIsOneContinuingPcg32StreamFrameAfterFrame()
+        public void WithFullRefreshNoiseIsOneContinuingPcg32StreamFrameAfterFrame()
         {
             var den = new OracleDenoiser { RecordInputs = true };
-            var sampler = new MotionSampler(new CountingEncoder(), den, Info(), 5, 7);
+            var sampler = new MotionSampler(new CountingEncoder(), den, Info(), 5, 7) { NoiseRefresh = 1f };
             var x = new float[125];
             for (int f = 0; f < 3; f++) sampler.Step(Cond(f), x);
             var rng = new Pcg32(7);
             for (int f = 0; f < 3; f++)
                 for (int i = 0; i < 125; i++)
                     Assert.AreEqual((float)rng.NextGaussian(), den.FirstInputs[f][i], "frame " + f + " element " + i);
+        }
+
+        [Test]
+        public void ByDefaultTheFirstNoiseDrawIsReusedOnEveryFrameUntilARestart()
+        {
+            var den = new OracleDenoiser { RecordInputs = true };
+            var sampler = new MotionSampler(new CountingEncoder(), den, Info(), 5, 7);
+            Assert.AreEqual(0f, sampler.NoiseRefresh);
+            var x = new float[125];
+            for (int f = 0; f < 3; f++) sampler.Step(Cond(f), x);
+            sampler.ResetState();                      // a teleport keeps the session's noise
+            sampler.Step(Cond(3), x);
+            sampler.Restart(8);                        // a new session draws anew
+            sampler.Step(Cond(4), x);
+            var first = new Pcg32(7);
+            var next = new Pcg32(8);
+            for (int i = 0; i < 125; i++)
+            {
+                float e0 = (float)first.NextGaussian();
+                for (int f = 0; f < 4; f++) Assert.AreEqual(e0, den.FirstInputs[f][i], "frame " + f + " element " + i);
+                Assert.AreEqual((float)next.NextGaussian(), den.FirstInputs[4][i], "after restart, element " + i);
+            }
+        }
+
+        [Test]
+        public void PartialRefreshFollowsTheDocumentedRecursion()
+        {
+            const float r = 0.3f;
+            var den = new OracleDenoiser { RecordInputs = true };
+            var sampler = new MotionSampler(new CountingEncoder(), den, Info(), 5, 7) { NoiseRefresh = r };
+            var x = new float[125];
+            for (int f = 0; f < 3; f++) sampler.Step(Cond(f), x);
+            var rng = new Pcg32(7);
+            var fresh = new double[3, 125];
+            for (int f = 0; f < 3; f++) for (int i = 0; i < 125; i++) fresh[f, i] = (float)rng.NextGaussian();
+            for (int i = 0; i < 125; i++)
+            {
+                double n = fresh[0, i];
+                Assert.AreEqual(n, den.FirstInputs[0][i], 0.0);
+                for (int f = 1; f < 3; f++)
+                {
+                    n = Math.Sqrt(1 - r) * n + Math.Sqrt(r) * fresh[f, i];
+                    Assert.AreEqual(n, den.FirstInputs[f][i], 1e-5, "frame " + f + " element " + i);
+                }
+            }
+            sampler.NoiseRefresh = float.NaN;
+            Assert.AreEqual(0f, sampler.NoiseRefresh, "non-finite refresh falls back to coherent noise");
+            sampler.NoiseRefresh = 4f;
+            Assert.AreEqual(1f, sampler.NoiseRefresh);
         }
 
         [Test]
