@@ -27,8 +27,8 @@ namespace EgoMDM.Runtime.Tests
         [Test]
         public void EncoderStepMatchesTheTrainer()
         {
-            string folder = BundledModel.ModelFolderOrIgnore();
-            GoldenFile g = BundledModel.GoldenOrIgnore("model.txt");
+            string folder = BundledModel.ModelFolder();
+            GoldenFile g = BundledModel.Golden("model.txt");
             using var model = OnnxMotionModel.Load(folder);
             float[] h = g.GetFloats("h");
             Assert.AreEqual(model.StateSize, h.Length, "model.txt was written for another model than " + folder);
@@ -42,8 +42,8 @@ namespace EgoMDM.Runtime.Tests
         [Test]
         public void DenoiserMatchesTheTrainer()
         {
-            string folder = BundledModel.ModelFolderOrIgnore();
-            GoldenFile g = BundledModel.GoldenOrIgnore("model.txt");
+            string folder = BundledModel.ModelFolder();
+            GoldenFile g = BundledModel.Golden("model.txt");
             using var model = OnnxMotionModel.Load(folder);
             var x0 = new float[model.SampleSize];
             int t = (int)g.Scalar("t");
@@ -61,14 +61,14 @@ namespace EgoMDM.Runtime.Tests
         [Test]
         public void TenFrameDdimSequenceWithPartlyRefreshedNoiseMatchesTheTrainer()
         {
-            GoldenFile g = BundledModel.GoldenOrIgnore("model.txt");
+            GoldenFile g = BundledModel.Golden("model.txt");
             AssertSequenceMatches("seqmix", (float)g.Scalar("seqmix_refresh"));
         }
 
         static void AssertSequenceMatches(string prefix, float noiseRefresh)
         {
-            string folder = BundledModel.ModelFolderOrIgnore();
-            GoldenFile g = BundledModel.GoldenOrIgnore("model.txt");
+            string folder = BundledModel.ModelFolder();
+            GoldenFile g = BundledModel.Golden("model.txt");
             using var model = OnnxMotionModel.Load(folder);
             var sampler = new MotionSampler(model, model, model.Info, 5, 7) { NoiseRefresh = noiseRefresh };
             var x = new float[SampleLayout.Size];

@@ -49,7 +49,7 @@ namespace EgoMDM.Tests
         [Test, Category("Golden")]
         public void MatchesTrainerGoldenSchedule()
         {
-            var golden = OptionalGolden.LoadOrIgnore("schedule.txt");
+            var golden = GoldenFile.Load("schedule.txt");
             var s = DiffusionSchedule.Cosine();
             double[] alphaBar = golden.Get("alphabar");
             Assert.That(alphaBar.Length, Is.EqualTo(1000));

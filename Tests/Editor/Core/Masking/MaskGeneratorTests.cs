@@ -122,7 +122,7 @@ namespace EgoMDM.Tests
         [Test, Category("Golden")]
         public void MatchesTrainerGoldenMasks()
         {
-            var golden = OptionalGolden.LoadOrIgnore("masking.txt");
+            var golden = GoldenFile.Load("masking.txt");
             int count = 0;
             foreach (string key in golden.Keys)
             {

@@ -89,7 +89,7 @@ namespace EgoMDM.Tests
         [Test, Category("Golden")]
         public void MatchesTrainerGoldenStream()
         {
-            var golden = OptionalGolden.LoadOrIgnore("rng.txt");
+            var golden = GoldenFile.Load("rng.txt");
             int checkedSeeds = 0;
             foreach (string key in golden.Keys)
             {

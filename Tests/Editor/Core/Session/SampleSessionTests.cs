@@ -15,10 +15,10 @@ namespace EgoMDM.Tests
         {
             string root = Path.GetFullPath(Path.Combine(GoldenFile.Directory, "..", ".."));
             string dir = Path.Combine(root, "Samples~", "HeadlessDemo", "Sessions");
-            if (!Directory.Exists(dir)) Assert.Ignore("no sample sessions at " + dir);
+            if (!Directory.Exists(dir)) Assert.Fail("no sample sessions at " + dir);
             string[] files = Directory.GetFiles(dir, "*" + SessionFormat.FileExtension);
             Array.Sort(files, StringComparer.Ordinal);
-            if (files.Length == 0) Assert.Ignore("no sample sessions at " + dir);
+            if (files.Length == 0) Assert.Fail("no sample sessions at " + dir);
             return files;
         }
 

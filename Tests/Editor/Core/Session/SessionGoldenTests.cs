@@ -19,7 +19,7 @@ namespace EgoMDM.Tests
         public void PythonWrittenSessionReadsBackExactly()
         {
             string path = PathOf(SessionTestData.PythonGoldenName);
-            if (!File.Exists(path)) Assert.Ignore("run: cd Training~ && python3 -m egomdm_train.session --write-golden");
+            if (!File.Exists(path)) Assert.Fail("golden session file missing; run: cd Training~ && python3 -m egomdm_train.session --write-golden");
             SessionReadResult r = SessionReader.ReadFile(path);
             Assert.IsTrue(r.IsClean, string.Join("; ", r.Damage));
             SessionAssert.SessionsEqual(SessionTestData.GoldenSession(), r.Session);
@@ -30,7 +30,7 @@ namespace EgoMDM.Tests
         public void CSharpWriterIsByteIdenticalToPythonWriter()
         {
             string path = PathOf(SessionTestData.PythonGoldenName);
-            if (!File.Exists(path)) Assert.Ignore("run: cd Training~ && python3 -m egomdm_train.session --write-golden");
+            if (!File.Exists(path)) Assert.Fail("golden session file missing; run: cd Training~ && python3 -m egomdm_train.session --write-golden");
             byte[] python = File.ReadAllBytes(path);
             byte[] csharp = SessionWriter.ToBytes(SessionTestData.GoldenSession(), SessionTestData.GoldenSamplesPerChunk, SessionTestData.GoldenFramesPerChunk);
             Assert.AreEqual(python.Length, csharp.Length, "length");
@@ -68,7 +68,7 @@ namespace EgoMDM.Tests
         public void DamageFindingsMatchThePythonReader()
         {
             string golden = Path.Combine("session", "damage.txt");
-            if (!File.Exists(Path.Combine(GoldenFile.Directory, golden))) Assert.Ignore("run: cd Training~ && python3 -m egomdm_train.session --write-golden");
+            if (!File.Exists(Path.Combine(GoldenFile.Directory, golden))) Assert.Fail("golden session file missing; run: cd Training~ && python3 -m egomdm_train.session --write-golden");
             GoldenFile g = GoldenFile.Load(golden);
             byte[] clean = File.ReadAllBytes(PathOf(SessionTestData.PythonGoldenName));
             int cases = 0, refused = 0;

@@ -200,7 +200,7 @@ namespace EgoMDM.Tests
         [Test, Category("Golden")]
         public void MatchesTrainerGoldenSignals()
         {
-            var golden = OptionalGolden.LoadOrIgnore("signals.txt");
+            var golden = GoldenFile.Load("signals.txt");
             float[] body = golden.GetFloats("body");
             var builder = new SignalBuilder();
             var cond = new float[ConditionLayout.Size];
