@@ -19,7 +19,7 @@ case "${1:-}" in
   *) echo "usage: bash Tools~/test.sh [--dotnet|--python]" >&2; exit 2 ;;
 esac
 
-passed=0; failed=0; runner_errors=0
+passed=0; failed=0; skipped=0; runner_errors=0
 
 if [ "$run_dotnet" = 1 ]; then
   echo "== dotnet test DotNet~/EgoMDM.slnx"
@@ -32,17 +32,17 @@ if [ "$run_dotnet" = 1 ]; then
       2>&1 | tee "$RESULTS/dotnet/console.log"
     rc=${PIPESTATUS[0]}
     # dotnet test prints one summary line per test project ("Passed!  - Failed: 0, Passed: 47, Skipped: 2, ...").
-    read -r p f < <("$PYTHON" - "$RESULTS/dotnet/console.log" <<'PY'
+    read -r p f sk < <("$PYTHON" - "$RESULTS/dotnet/console.log" <<'PY'
 import re, sys
-p = f = 0
+p = f = skip = 0
 for line in open(sys.argv[1], encoding="utf-8", errors="replace"):
-    m = re.search(r"(?:Passed|Failed)!\s+-\s+Failed:\s+(\d+),\s+Passed:\s+(\d+)", line)
+    m = re.search(r"(?:Passed|Failed)!\s+-\s+Failed:\s+(\d+),\s+Passed:\s+(\d+),\s+Skipped:\s+(\d+)", line)
     if m:
-        f += int(m.group(1)); p += int(m.group(2))
-print(p, f)
+        f += int(m.group(1)); p += int(m.group(2)); skip += int(m.group(3))
+print(p, f, skip)
 PY
 )
-    passed=$((passed + ${p:-0})); failed=$((failed + ${f:-0}))
+    passed=$((passed + ${p:-0})); failed=$((failed + ${f:-0})); skipped=$((skipped + ${sk:-0}))
     echo "dotnet: ${p:-0} passed, ${f:-0} failed (exit $rc)"
     if [ "$rc" -ne 0 ] && [ "${f:-0}" -eq 0 ]; then
       echo "error: dotnet test exited $rc without a failing test (build error or crashed test host)" >&2
@@ -52,22 +52,25 @@ PY
 fi
 
 if [ "$run_python" = 1 ] && [ -d "Training~/tests" ]; then
+  # The data pipeline's tests read real BVH files: unpack the shared mocap into the ignored data/ once.
+  bash "Tools~/unpack_mocap.sh" || echo "warning: mocap not unpacked; the BVH tests will be skipped (and counted)" >&2
   echo "== $PYTHON -m pytest -q Training~/tests"
   rm -rf "$RESULTS/pytest"; mkdir -p "$RESULTS/pytest"
   "$PYTHON" -m pytest -q Training~/tests --junitxml="$RESULTS/pytest/junit.xml"
   rc=$?
-  read -r p f < <("$PYTHON" - "$RESULTS/pytest/junit.xml" <<'PY'
+  read -r p f sk < <("$PYTHON" - "$RESULTS/pytest/junit.xml" <<'PY'
 import os, sys, xml.etree.ElementTree as ET
-p = f = 0
+p = f = skip = 0
 if os.path.exists(sys.argv[1]):
     for s in ET.parse(sys.argv[1]).getroot().iter("testsuite"):
         t, fl, e, sk = (int(s.get(k, 0)) for k in ("tests", "failures", "errors", "skipped"))
         p += t - fl - e - sk
         f += fl + e
-print(p, f)
+        skip += sk
+print(p, f, skip)
 PY
 )
-  passed=$((passed + ${p:-0})); failed=$((failed + ${f:-0}))
+  passed=$((passed + ${p:-0})); failed=$((failed + ${f:-0})); skipped=$((skipped + ${sk:-0}))
   echo "pytest: ${p:-0} passed, ${f:-0} failed (exit $rc)"
   if [ "$rc" -eq 5 ]; then
     echo "error: Training~/tests exists but pytest collected no tests" >&2
@@ -79,6 +82,6 @@ PY
 fi
 
 [ "$runner_errors" -gt 0 ] && echo "$runner_errors runner error(s): see above" >&2
-echo "$passed passed, $failed failed"
+if [ "$skipped" -gt 0 ]; then echo "$passed passed, $failed failed, $skipped skipped"; else echo "$passed passed, $failed failed"; fi
 if [ "$failed" -gt 0 ] || [ "$runner_errors" -gt 0 ]; then exit 1; fi
 exit 0
