@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 
 namespace EgoMDM.Core
 {
@@ -36,10 +37,27 @@ namespace EgoMDM.Core
         public static float ClampReach(float distance, float min, float max) =>
             MathF.Max(MathF.Min(MathF.Max(distance, min), max), MinReach);
 
+        /// <summary>MathF.Cos(175 degrees): the default largest bend.</summary>
+        const float CosDefaultMaxBend = -0.99619466f;
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static float Chord(float lu, float ll, float bendDegrees)
         {
-            float c = MathF.Cos(bendDegrees * (MathF.PI / 180f));
+            float c = CosDegrees(bendDegrees);
             return MathF.Sqrt(MathF.Max(lu * lu + ll * ll + 2f * lu * ll * c, 0f));
+        }
+
+        /// <summary>
+        /// Nearly every limb runs with the default bends (0 and 175 degrees), whose cosines are constants: this spares
+        /// two trigonometric calls per limb and frame. The constants equal what MathF.Cos returns for them.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static float CosDegrees(float degrees)
+        {
+            if (degrees == 0f) return 1f;
+            if (degrees == LimbSettings.DefaultMaxBendDegrees) return CosDefaultMaxBend;
+            if (degrees == 180f) return -1f;
+            return MathF.Cos(degrees * (MathF.PI / 180f));
         }
 
         /// <summary>
@@ -56,17 +74,32 @@ namespace EgoMDM.Core
             Vec3 midTarget, Vec3 childTarget, Vec3 restDirection, Vec3 poleDirection, in LimbSettings settings,
             out Vec3 midPosition, out Vec3 childPosition)
         {
-            float lu = upperLength, ll = lowerLength;
-            Vec3 rest = Vec3.NormalizeOr(restDirection, Vec3.UnitY, DegenerateLength);
-            if (!childTarget.IsFinite) childTarget = parentPosition + rest * (lu + ll);
-            if (!midTarget.IsFinite) midTarget = parentPosition + rest * lu;
+            Orbit(parentPosition, upperLength, lowerLength, midTarget, childTarget, restDirection, poleDirection,
+                settings, out Vec3 u, out float r, out Vec3 midOffset);
+            midPosition = parentPosition + midOffset;
+            childPosition = parentPosition + u * r;
+        }
+
+        /// <summary>
+        /// <see cref="RefinePositions"/> relative to the parent: the unit direction u, the clamped reach r and
+        /// <c>mid' - P_a</c>, shared by RefinePositions and Solve so that Solve can skip the rest direction.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void Orbit(Vec3 parentPosition, float lu, float ll, Vec3 midTarget, Vec3 childTarget,
+            Vec3 restDirection, Vec3 poleDirection, in LimbSettings settings, out Vec3 u, out float r, out Vec3 midOffset)
+        {
+            // The rest direction matters only for bad targets or a target on the parent: normalise it only then
+            // (Solve passes it only then).
+            if (!childTarget.IsFinite) childTarget = parentPosition + Rest(restDirection) * (lu + ll);
+            if (!midTarget.IsFinite) midTarget = parentPosition + Rest(restDirection) * lu;
 
             ReachLimits(lu, ll, settings, out float rMin, out float rMax);
             Vec3 d = childTarget - parentPosition;
             float dl = d.Length;
-            Vec3 u = dl >= DegenerateLength ? d / dl : rest;
-            float r = ClampReach(dl, rMin, rMax);
+            u = dl >= DegenerateLength ? d / dl : Rest(restDirection);
+            r = ClampReach(dl, rMin, rMax);
 
+            // phi is never needed as an angle: cos phi from the law of cosines, sin phi >= 0 from it.
             float cosPhi = lu > 0f ? (lu * lu + r * r - ll * ll) / (2f * lu * r) : 1f;
             cosPhi = Math.Clamp(cosPhi, -1f, 1f);
             float sinPhi = MathF.Sqrt(MathF.Max(1f - cosPhi * cosPhi, 0f));
@@ -75,10 +108,12 @@ namespace EgoMDM.Core
             if (!ok) v = PerpendicularPart(poleDirection, u, out ok);
             if (!ok) v = Rotation.AnyPerpendicular(u);
 
-            midPosition = parentPosition + (u * cosPhi + v * sinPhi) * lu;
-            childPosition = parentPosition + u * r;
+            midOffset = (u * cosPhi + v * sinPhi) * lu;
         }
 
+        static Vec3 Rest(Vec3 restDirection) => Vec3.NormalizeOr(restDirection, Vec3.UnitY, DegenerateLength);
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static Vec3 PerpendicularPart(Vec3 w, Vec3 unitAxis, out bool ok)
         {
             if (!w.IsFinite) { ok = false; return Vec3.Zero; }
@@ -94,11 +129,53 @@ namespace EgoMDM.Core
         /// (<see cref="Rotation.FromToRotation"/>: identity when aligned or degenerate, a half turn about a fixed
         /// perpendicular when antiparallel) and R_twist the rotation by theta about l0.
         /// </summary>
-        public static Quat SwingTwistRotation(Vec3 restOffset, Vec3 localDirection, float twistAngle)
+        public static Quat SwingTwistRotation(Vec3 restOffset, Vec3 localDirection, float twistAngle) =>
+            SwingTwist(restOffset, restOffset.Length, localDirection, twistAngle, exact: true);
+
+        /// <summary>
+        /// <see cref="SwingTwistRotation"/> with the rest offset's length known (the bone length Solve has already),
+        /// so neither the swing nor the twist axis measures it again. With <paramref name="exact"/> every other
+        /// operation is the one <see cref="Rotation.FromToRotation"/> and <see cref="Rotation.FromAxisAngle"/>
+        /// perform, in the same order, so the result is bit-identical to theirs. Without it the swing is left
+        /// unnormalised (the product is normalised once) and cos of a small half twist angle comes from its sine:
+        /// the same rotation to rounding (~1e-7) for one square root and division less and no cos call.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static Quat SwingTwist(Vec3 from, float fromLength, Vec3 to, float twistAngle, bool exact)
         {
-            Quat swing = Rotation.FromToRotation(restOffset, localDirection);
-            float t = float.IsFinite(twistAngle) ? twistAngle : 0f;
-            return Quat.NormalizeSafe(swing * Rotation.FromAxisAngle(restOffset, t));
+            Quat swing = Quat.Identity;
+            if (from.IsFinite && to.IsFinite && fromLength >= DegenerateLength)
+            {
+                float toLength = to.Length;
+                if (toLength >= DegenerateLength)
+                {
+                    Vec3 a = from / fromLength, b = to / toLength;
+                    float dot = Vec3.Dot(a, b);
+                    if (dot < -1f + 1e-6f)
+                    {
+                        Vec3 axis = Rotation.AnyPerpendicular(a);
+                        swing = new Quat(axis.x, axis.y, axis.z, 0f);
+                    }
+                    else
+                    {
+                        // Half-vector form: (a x b, 1 + a.b) is the swing quaternion scaled by 2 cos(angle/2).
+                        Vec3 c = Vec3.Cross(a, b);
+                        swing = new Quat(c.x, c.y, c.z, 1f + dot);
+                        if (exact) swing = Quat.NormalizeSafe(swing);
+                    }
+                }
+            }
+            Quat twist = Quat.Identity;
+            if (fromLength > 1e-12f && float.IsFinite(fromLength))
+            {
+                float half = float.IsFinite(twistAngle) ? 0.5f * twistAngle : 0f;
+                float sin = MathF.Sin(half);
+                // Below a quarter turn cos(half) > 0.7, where sqrt(1 - sin^2) loses no precision.
+                float cos = !exact && MathF.Abs(half) <= 0.7853981f ? MathF.Sqrt(1f - sin * sin) : MathF.Cos(half);
+                Vec3 axis = from / fromLength;
+                twist = new Quat(axis.x * sin, axis.y * sin, axis.z * sin, cos);
+            }
+            return Quat.NormalizeSafe(swing * twist);
         }
 
         /// <summary>
@@ -125,14 +202,24 @@ namespace EgoMDM.Core
                 childPosition = parentPosition;
                 return;
             }
-            Vec3 rest = gpp * Vec3.NormalizeOr(upperOffset, Vec3.UnitY, DegenerateLength);
-            RefinePositions(parentPosition, lu, ll, midTarget, childTarget, rest, poleDirection, settings,
-                out midPosition, out childPosition);
+            // The rest direction is used only for a non-finite target or one on the parent (|d| < 1e-6): skip it
+            // otherwise. The test is a cheap superset of Orbit's (|d|^2 against a four times larger bound).
+            Vec3 rest = Vec3.Zero;
+            if (!childTarget.IsFinite || !midTarget.IsFinite || !((childTarget - parentPosition).LengthSquared >= 4e-12f))
+                rest = gpp * (upperOffset / lu);
+            Orbit(parentPosition, lu, ll, midTarget, childTarget, rest, poleDirection, settings,
+                out Vec3 u, out float r, out Vec3 midOffset);
 
+            // Directions between the world positions, as before, not the offsets themselves: mid' - P_a rounds
+            // differently from midOffset, and the golden cases sit within 2% of their 1e-5 tolerance.
+            Vec3 mid = parentPosition + midOffset, child = parentPosition + u * r;
             Quat inv = Quat.Inverse(gpp);
-            parentLocal = SwingTwistRotation(upperOffset, inv * (midPosition - parentPosition), twistParent);
+            // q_a is computed bit-exactly: the mid joint's swing depends on it, and near a half turn (1 + a.b
+            // cancelling) that swing amplifies any change of rounding in q_a far beyond 1e-6. q_b feeds only
+            // forward kinematics, where a rounding-level change stays one, so it takes the cheaper form.
+            parentLocal = SwingTwist(upperOffset, lu, inv * (mid - parentPosition), twistParent, exact: true);
             Quat ga = gpp * parentLocal;
-            midLocal = SwingTwistRotation(lowerOffset, Quat.Inverse(ga) * (childPosition - midPosition), twistMid);
+            midLocal = SwingTwist(lowerOffset, ll, Quat.Inverse(ga) * (child - mid), twistMid, exact: false);
             // Report what forward kinematics produces, so callers never see a position off by a clamp.
             midPosition = parentPosition + ga * upperOffset;
             childPosition = midPosition + (ga * midLocal) * lowerOffset;
