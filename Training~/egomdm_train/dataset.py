@@ -1,16 +1,23 @@
 """The training cache: every mocap clip retargeted to our body, with synthetic devices, cond and x.
 
     python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v1.npz [--variants 3]
+        [--amass DIR [--amass-up z|y] [--amass-heldout PATTERN ...]]
 
 Arrays are concatenated over frames (all at 60 fps); ``clip_start``/``clip_len`` index them per clip entry
 (one entry per clip and body variant). ``cond`` is all-tracked and unmasked: masking is drawn at training
 time (``masking.py``). Splits: 0 train, 1 held-out (Bandai styles elderly and youthful, CMU martial: unseen
 styles), 2 random-val (about 5 % of the other clips, chosen per clip with a fixed seed: a sanity split from
 the training distribution). Only train clips get scaled body variants.
+
+AMASS-style clips (``amass.py``; every ``*.npz`` below ``--amass DIR``, dataset ``amass``, named by their
+path below DIR without ``.npz``, style = first folder, action = the file's folder) are train or random-val
+by the same rule, held-out when their path below DIR matches a ``--amass-heldout`` glob (``fnmatch``:
+``*`` also matches ``/``).
 """
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import glob
 import json
 import os
@@ -21,7 +28,7 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
-from . import augment, body, devices, retarget, sample, signals
+from . import amass, augment, body, devices, retarget, sample, signals
 from .bvh import load_bvh
 from .skeleton_map import SkeletonMap, load_skeleton_map
 
@@ -31,6 +38,7 @@ RANDOM_VAL_FRACTION = 0.05
 HELDOUT_STYLES = {"bandai": ("elderly", "youthful"), "cmu": ("martial",)}
 DEFAULT_DATA_ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "data", "mocap"))
 DATASET_ROOTS = {"bandai": "bandai", "cmu": "cmu"}
+AMASS = "amass"  # dataset and skeleton map name of AMASS-style clips (no reference BVH)
 # A joint moving faster than this between two 60 Hz frames is a capture glitch (a marker swap), not motion:
 # 20 m/s is above a kick's foot speed. Clips are cut around such frames.
 GLITCH_SPEED = 20.0
@@ -43,8 +51,9 @@ class ClipSource:
     dataset: str   # skeleton map name
     path: str
     name: str      # e.g. dataset-2_walk_normal_001 or salsa/01
-    style: str     # Bandai style or CMU folder
+    style: str     # Bandai style, CMU folder or AMASS sub-dataset folder
     action: str
+    heldout: bool = False  # held-out whatever the style (AMASS clips matching --amass-heldout)
 
 
 def discover(data_root: str = DEFAULT_DATA_ROOT) -> List[ClipSource]:
@@ -61,8 +70,21 @@ def discover(data_root: str = DEFAULT_DATA_ROOT) -> List[ClipSource]:
     return out
 
 
+def discover_amass(amass_root: str, heldout_patterns: Sequence[str] = ()) -> List[ClipSource]:
+    """Every ``*.npz`` below ``amass_root``, sorted by its path below it."""
+    out = []
+    for path in sorted(glob.glob(os.path.join(amass_root, "**", "*.npz"), recursive=True)):
+        rel = os.path.relpath(path, amass_root).replace(os.sep, "/")
+        parts = rel[:-len(".npz")].split("/")
+        style = parts[0] if len(parts) > 1 else "unknown"
+        action = parts[-2] if len(parts) > 1 else "unknown"
+        held = any(fnmatch.fnmatchcase(rel, pat) for pat in heldout_patterns)
+        out.append(ClipSource(AMASS, path, "/".join(parts), style, action, held))
+    return out
+
+
 def assign_splits(clips: Sequence[ClipSource], seed: int = 0) -> np.ndarray:
-    splits = np.array([SPLIT_HELDOUT if c.style in HELDOUT_STYLES.get(c.dataset, ()) else SPLIT_TRAIN
+    splits = np.array([SPLIT_HELDOUT if c.heldout or c.style in HELDOUT_STYLES.get(c.dataset, ()) else SPLIT_TRAIN
                        for c in clips], dtype=np.int8)
     # A per-clip draw keyed on the name keeps the split of a clip stable when the clip list changes.
     for i, c in enumerate(clips):
@@ -120,10 +142,14 @@ _FRAME_KEYS = ("cond", "x", "joints", "local_rot", "root", "devices")
 
 
 def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
-          clips: Optional[Sequence[ClipSource]] = None, seed: int = 0, log=print) -> Dict[str, object]:
+          clips: Optional[Sequence[ClipSource]] = None, seed: int = 0, log=print,
+          amass_up: str = "z", amass_heldout: Sequence[str] = ()) -> Dict[str, object]:
+    """``amass_up`` is the up axis of the AMASS-style clips among ``clips``; ``amass_heldout`` (the
+    patterns that chose their held-out split) is only recorded in the metadata."""
     clips = list(discover(data_root) if clips is None else clips)
     if not clips:
-        raise SystemExit(f"no BVH clips under {data_root}")
+        raise SystemExit(f"no BVH clips under {data_root} and no AMASS clips")
+    amass.world_to_unity(amass_up)  # a wrong axis fails here, not once per clip
     splits = assign_splits(clips, seed)
     skeletons: Dict[str, SkeletonMap] = {}
     references = {}
@@ -137,14 +163,20 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
         if c.dataset not in skeletons:
             skel = load_skeleton_map(c.dataset)
             skeletons[c.dataset] = skel
-            references[c.dataset] = load_bvh(os.path.join(data_root, DATASET_ROOTS[c.dataset], skel.reference_clip))
+            if c.dataset != AMASS:
+                references[c.dataset] = load_bvh(os.path.join(data_root, DATASET_ROOTS[c.dataset], skel.reference_clip))
         skel = skeletons[c.dataset]
         try:
-            clip = load_bvh(c.path)
-            if skel.skip_frames and clip.num_frames > skel.skip_frames + 1:
-                clip.motion = clip.motion[skel.skip_frames:]
-            fps = skel.source_fps(clip, c.path)
-            base = retarget.retarget(clip, skel, references[c.dataset], fps)
+            if c.dataset == AMASS:
+                source = amass.load_amass_clip(c.path, up=amass_up, skel=skel)
+                fps = source.fps
+                base = amass.retarget_amass(source)
+            else:
+                clip = load_bvh(c.path)
+                if skel.skip_frames and clip.num_frames > skel.skip_frames + 1:
+                    clip.motion = clip.motion[skel.skip_frames:]
+                fps = skel.source_fps(clip, c.path)
+                base = retarget.retarget(clip, skel, references[c.dataset], fps)
         except Exception as e:  # a broken file is skipped and reported, never the whole build
             failed.append(f"{c.name}: {e}")
             continue
@@ -199,6 +231,8 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
                     for name, s in skeletons.items()},
         "build_seconds": time.time() - t0,
     }
+    if AMASS in skeletons:
+        info["amass"] = {"up": amass_up, "heldout_patterns": list(amass_heldout)}
     arrays.update({
         "clip_start": np.array(meta["start"], dtype=np.int64),
         "clip_len": len_arr,
@@ -243,12 +277,22 @@ def main(argv=None) -> int:
     b.add_argument("--variants", type=int, default=3, help="scaled bodies per train clip besides the original")
     b.add_argument("--data-root", default=DEFAULT_DATA_ROOT)
     b.add_argument("--seed", type=int, default=0)
-    b.add_argument("--limit", type=int, default=0, help="only the first N clips (smoke tests)")
+    b.add_argument("--limit", type=int, default=0,
+                   help="only the first N clips of the BVH data and N of the AMASS data (smoke tests)")
+    b.add_argument("--amass", metavar="DIR", help="also every AMASS-style *.npz below DIR (amass.py)")
+    b.add_argument("--amass-up", choices=amass.UP_AXES, default="z",
+                   help="up axis of the AMASS files' right-handed world (AMASS: z)")
+    b.add_argument("--amass-heldout", metavar="PATTERN", action="append", default=[],
+                   help="glob on the path below DIR marking held-out clips (repeatable)")
     args = ap.parse_args(argv)
     clips = discover(args.data_root)
+    extra = discover_amass(args.amass, args.amass_heldout) if args.amass else []
+    if args.amass and not extra:
+        raise SystemExit(f"no *.npz below {args.amass}")
     if args.limit > 0:
-        clips = clips[:args.limit]
-    build(args.out, variants=args.variants, data_root=args.data_root, clips=clips, seed=args.seed)
+        clips, extra = clips[:args.limit], extra[:args.limit]
+    build(args.out, variants=args.variants, data_root=args.data_root, clips=clips + extra, seed=args.seed,
+          amass_up=args.amass_up, amass_heldout=args.amass_heldout)
     return 0
 
 

@@ -1,4 +1,5 @@
 """From a BVH clip to our body (Documentation~/body-model.md, "From a BVH skeleton to this body").
+Sources without a BVH hierarchy (``amass.py``) enter at ``retarget_globals``.
 
 Output: a ``Motion`` at 60 fps in Unity's axes with the floor at y = 0: rest offsets (the clip's
 ``BodyShape``), local rotations and root positions; joint positions come from our FK.
@@ -91,7 +92,14 @@ def retarget_frames(clip: BvhClip, skel: SkeletonMap, reference: BvhClip):
     ref_row = reference_motion_row(clip, reference, skel.reference_frame)[None]
     r_rot, r_pos = forward_kinematics(clip, ref_row)
     rrot, rpos = to_unity(*skel.mapped(clip, r_rot, r_pos), skel.unit_scale)
-    a = alignment(rrot[0], rpos[0])
+    return retarget_globals(brot, bpos, rrot[0], rpos[0])
+
+
+def retarget_globals(brot: np.ndarray, bpos: np.ndarray, ref_rot: np.ndarray, ref_pos: np.ndarray):
+    """Steps 2 and 3 for any source that gives, in Unity metres, each body joint's global rotation
+    ``B_j`` [F,22,3,3] and position [F,22,3] plus the same at its reference pose ([22,3,3], [22,3]).
+    Returns what ``retarget_frames`` returns (``bpos`` as the source's positions)."""
+    a = alignment(ref_rot, ref_pos)
     g = brot @ a  # our global rotations as matrices [F,22,3,3]
     parents = body.PARENTS
     g_par = g[:, np.maximum(parents, 0)]
@@ -131,7 +139,12 @@ def level_floor(offsets: np.ndarray, local_rot: np.ndarray, root: np.ndarray) ->
     return out
 
 
+def finish(offsets: np.ndarray, local: np.ndarray, root: np.ndarray, src_fps: float) -> Motion:
+    """Step 4: resampled to 60 fps with the floor at y = 0."""
+    q, p = resample(local, root, src_fps)
+    return Motion(offsets=offsets, local_rot=q, root=level_floor(offsets, q, p), fps=TARGET_FPS)
+
+
 def retarget(clip: BvhClip, skel: SkeletonMap, reference: BvhClip, src_fps: float = None) -> Motion:
     offsets, local, root, _ = retarget_frames(clip, skel, reference)
-    q, p = resample(local, root, clip.fps if src_fps is None else src_fps)
-    return Motion(offsets=offsets, local_rot=q, root=level_floor(offsets, q, p), fps=TARGET_FPS)
+    return finish(offsets, local, root, clip.fps if src_fps is None else src_fps)
