@@ -8,7 +8,7 @@ import dataclasses
 import json
 import os
 from dataclasses import dataclass, field
-from typing import Any, Dict
+from typing import Any, Dict, List
 
 
 @dataclass
@@ -23,6 +23,7 @@ class ModelConfig:
     temb: int = 64                   # sinusoidal timestep features
     temb_hidden: int = 128
     input_scaling: str = "sqrt_alphabar"  # x_t input scaled by sqrt(alphaBar(t)); "none" = checkpoints before it
+    dropout: float = 0.0             # on the GRU output and inside the denoiser blocks (training only)
 
 
 @dataclass
@@ -55,6 +56,9 @@ class TrainConfig:
     shared_t: float = 1.0            # share of windows whose frames all get one diffusion step (as at runtime)
     cond_noise: float = 0.01         # device-signal noise, in units of each signal's std (training only)
     mask_seed: int = 12345           # masking generator seed = f(mask_seed, epoch, window)
+    speed_min: float = 1.0           # playback-speed augmentation (timewarp.py): each window's speed is
+    speed_max: float = 1.0           #   log-uniform in [speed_min, speed_max]; 1, 1 = off
+    val_styles: List[str] = field(default_factory=list)  # train styles set aside for model selection
     checkpoint_minutes: float = 5.0
     eval_minutes: float = 5.0
     eval_clips: int = 32

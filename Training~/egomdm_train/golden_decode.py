@@ -3,7 +3,8 @@
 Keys: ``body_offsets`` (22 x 3 rest offsets), ``cases`` (count), and per case i: ``frame_<i>`` (canonical
 origin x, y, z, yaw), ``ctrl_<i>`` (left then right controller: pos3, quat4 xyzw, tracked 0/1), ``x0_<i>``
 (125 de-normalised sample floats), ``positions_<i>`` (22 x 3 world joints), ``local_<i>`` (22 quaternions
-xyzw). Default IK settings. Every input is rounded to float32 before decoding, so the C# side (floats) sees
+xyzw), decoded without a head anchor; ``hmd_<i>`` (HMD pos3, quat4) with ``anchored_positions_<i>`` and
+``anchored_local_<i>``, decoded with the head anchored to that HMD (model.md step 2b). Default IK settings. Every input is rounded to float32 before decoding, so the C# side (floats) sees
 exactly the numbers the expected outputs were computed from.
 
     python3 -m egomdm_train.golden_decode [--out DIR]
@@ -66,18 +67,20 @@ def _gt_case(rng, o, root, yaw_heading):
 
 
 def cases():
-    """[(name, x0 [125], origin [3], yaw, ctrl [2, 8])] with ctrl rows pos3, quat4, tracked."""
+    """[(name, x0 [125], origin [3], yaw, ctrl [2, 8], hmd [7])] with ctrl rows pos3, quat4, tracked."""
     rng = np.random.default_rng(20261213)
     o = _body()
     out = []
 
-    def add(name, x, dev, tracked=(1.0, 1.0), yaw=None):
+    def add(name, x, dev, tracked=(1.0, 1.0), yaw=None, hmd_shift=(0.0, 0.0, 0.0)):
         from .canonical import frame_from_hmd
         origin, y, _ = frame_from_hmd(dev[0, :3], dev[0, 3:])
         ctrl = np.zeros((2, 8))
         ctrl[:, :7] = dev[1:3]
         ctrl[:, 7] = tracked
-        out.append((name, x, origin, float(y if yaw is None else yaw), ctrl))
+        hmd = dev[0].copy()
+        hmd[:3] += hmd_shift
+        out.append((name, x, origin, float(y if yaw is None else yaw), ctrl, hmd))
 
     # 0: clean encoded pose, both controllers tracked
     x, dev = _gt_case(rng, o, np.array([0.3, 0.95, -1.2]), 0.4)
@@ -118,6 +121,12 @@ def cases():
     # 7: frame yaw near pi with a far origin, partial target weight irrelevant (defaults), both tracked
     x, dev = _gt_case(rng, o, np.array([5.0, 1.0, -7.0]), 3.1)
     add("far_origin_yaw_pi", x + rng.normal(scale=0.005, size=125), dev)
+    # 8: the HMD 12 cm below and 5 cm beside the network's head: the anchor moves the torso, the knees bend
+    x, dev = _gt_case(rng, o, np.array([0.4, 0.93, 0.2]), -0.6)
+    add("hmd_below_head", x + rng.normal(scale=0.005, size=125), dev, hmd_shift=(0.05, -0.12, 0.0))
+    # 9: the HMD 25 cm above: the legs cannot follow (reach clamp), the arms still reach their controllers
+    x, dev = _gt_case(rng, o, np.array([-0.2, 0.9, -0.4]), 1.9)
+    add("hmd_above_reach", x, dev, hmd_shift=(0.0, 0.25, 0.0))
     return o, out
 
 
@@ -132,11 +141,13 @@ def _shoulder_rel(x, o, joint):
 
 
 def expected(o, case):
-    name, x, origin, yaw, ctrl = case
-    x, origin, yaw, ctrl = _f32(x), _f32(origin), float(np.float32(yaw)), _f32(ctrl)
-    d = S.decode_in_frame(x[None], origin[None], np.array([yaw]), ctrl[None, :, 0:3], ctrl[None, :, 3:7],
-                          ctrl[None, :, 7], o)
-    return x, origin, yaw, ctrl, d
+    name, x, origin, yaw, ctrl, hmd = case
+    x, origin, yaw, ctrl, hmd = _f32(x), _f32(origin), float(np.float32(yaw)), _f32(ctrl), _f32(hmd)
+    args = (x[None], origin[None], np.array([yaw]), ctrl[None, :, 0:3], ctrl[None, :, 3:7], ctrl[None, :, 7], o)
+    d = S.decode_in_frame(*args)
+    head = S.head_from_hmd(hmd[None, :3], hmd[None, 3:], o)
+    anchored = S.decode_in_frame(*args, None, head)
+    return x, origin, yaw, ctrl, hmd, d, anchored
 
 
 def write(out_dir: str = GOLDEN_DIR) -> str:
@@ -144,13 +155,16 @@ def write(out_dir: str = GOLDEN_DIR) -> str:
     entries = {"body_offsets": o.reshape(-1), "cases": np.array([len(cs)], dtype=np.int64)}
     names = []
     for i, case in enumerate(cs):
-        x, origin, yaw, ctrl, d = expected(o, case)
+        x, origin, yaw, ctrl, hmd, d, anchored = expected(o, case)
         names.append(f"{i} {case[0]}")
         entries[f"frame_{i}"] = np.array([origin[0], origin[1], origin[2], yaw])
         entries[f"ctrl_{i}"] = ctrl.reshape(-1)
         entries[f"x0_{i}"] = x
         entries[f"positions_{i}"] = d["positions"][0].reshape(-1)
         entries[f"local_{i}"] = d["local_rot"][0].reshape(-1)
+        entries[f"hmd_{i}"] = hmd
+        entries[f"anchored_positions_{i}"] = anchored["positions"][0].reshape(-1)
+        entries[f"anchored_local_{i}"] = anchored["local_rot"][0].reshape(-1)
     header = ("PoseDecoder golden vectors (Training~/egomdm_train/golden_decode.py); default IkSettings.\n"
               "Inputs are float32-exact. Cases: " + "; ".join(names))
     return write_golden(NAME, entries, header=header, directory=out_dir)

@@ -63,8 +63,9 @@ def signal_scale(t: torch.Tensor) -> torch.Tensor:
 
 
 class ResidualBlock(nn.Module):
-    def __init__(self, width: int):
+    def __init__(self, width: int, dropout: float = 0.0):
         super().__init__()
+        self.drop = nn.Dropout(dropout)
         self.norm = nn.LayerNorm(width)
         self.fc1 = nn.Linear(width, width)
         self.fc2 = nn.Linear(width, width)
@@ -72,7 +73,7 @@ class ResidualBlock(nn.Module):
         nn.init.zeros_(self.fc2.bias)
 
     def forward(self, z: torch.Tensor) -> torch.Tensor:
-        return z + self.fc2(F.silu(self.fc1(self.norm(z))))
+        return z + self.fc2(self.drop(F.silu(self.fc1(self.norm(z)))))
 
 
 class EgoMDM(nn.Module):
@@ -91,11 +92,12 @@ class EgoMDM(nn.Module):
         self.proj_body = nn.Linear(22, cfg.emb_body)
         self.gru_in = cfg.emb_rest + 2 * cfg.emb_pos + 2 + cfg.emb_body
         self.gru = nn.GRU(self.gru_in, cfg.hidden, batch_first=True)
+        self.ctx_drop = nn.Dropout(cfg.dropout)
         self.ctx_head = nn.Linear(cfg.hidden, cfg.width)
         self.in_x = nn.Linear(X_DIM, cfg.width)
         self.t_fc1 = nn.Linear(cfg.temb, cfg.temb_hidden)
         self.t_fc2 = nn.Linear(cfg.temb_hidden, cfg.width)
-        self.blocks = nn.ModuleList([ResidualBlock(cfg.width) for _ in range(cfg.blocks)])
+        self.blocks = nn.ModuleList([ResidualBlock(cfg.width, cfg.dropout) for _ in range(cfg.blocks)])
         self.out_norm = nn.LayerNorm(cfg.width)
         self.out = nn.Linear(cfg.width, X_DIM)
 
@@ -133,7 +135,7 @@ class EgoMDM(nn.Module):
         """cond [B, T, 69] -> ctx [B, T, C], h_T [B, H] (nn.GRU; for training and offline evaluation)."""
         inp = self.gru_inputs(cond, noise)
         hs, hn = self.gru(inp, None if h0 is None else h0.unsqueeze(0).contiguous())
-        return self.ctx_head(hs), hn.squeeze(0)
+        return self.ctx_head(self.ctx_drop(hs)), hn.squeeze(0)
 
     def encoder_step(self, cond: torch.Tensor, h: torch.Tensor) -> Tuple[torch.Tensor, torch.Tensor]:
         """cond [B, 69], h [B, H] -> ctx [B, C], h_out [B, H] with plain ops (the exported graph)."""

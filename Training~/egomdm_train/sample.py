@@ -67,8 +67,20 @@ class LimbSettings:
 
 @dataclass
 class IkSettings:
-    """Settings of the four limbs in ``body.LIMBS`` order: left arm, right arm, left leg, right leg."""
+    """Settings of the four limbs in ``body.LIMBS`` order: left arm, right arm, left leg, right leg, and the
+    head anchor (C# ``IkSettings.headAnchorWeight``: 1 puts the head joint where the HMD says, 0 is off)."""
     limbs: Tuple[LimbSettings, ...] = field(default_factory=lambda: tuple(LimbSettings() for _ in range(4)))
+    head_anchor_weight: float = 1.0
+
+
+def head_from_hmd(hmd_pos, hmd_rot, offsets) -> np.ndarray:
+    """[n,3] head joint implied by the HMD pose (C# ``HeadAnchor.HeadFromHmd``): the HMD sits at the eyes,
+    ``devices.EYE_OFFSET`` in the head joint's frame, scaled by the body's height over the nominal height."""
+    from . import devices as D
+    scale = B.height(np.asarray(offsets, dtype=np.float64)) / D.NOMINAL_HEIGHT
+    pos = np.asarray(hmd_pos, dtype=np.float64).reshape(-1, 3)
+    rot = R.normalize(np.asarray(hmd_rot, dtype=np.float64).reshape(-1, 4))
+    return pos - R.rotate(rot, D.EYE_OFFSET * scale)
 
 
 def _as_devices(devices):
@@ -203,14 +215,17 @@ def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[s
     root_pos [n,3]). The canonical frame is the HMD's (signals.md); see ``decode_in_frame``."""
     dpos, drot = _as_devices(devices)
     origin, yaw, _ = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
-    return decode_in_frame(x, origin, yaw, dpos[:, 1:3], drot[:, 1:3], masks, offsets, ik_settings)
+    head = head_from_hmd(dpos[:, HMD], drot[:, HMD], offsets)
+    return decode_in_frame(x, origin, yaw, dpos[:, 1:3], drot[:, 1:3], masks, offsets, ik_settings, head)
 
 
-def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_settings: IkSettings = None):
+def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_settings: IkSettings = None,
+                    head_target=None):
     """The C# ``PoseDecoder.Decode`` signature: canonical frames (origin [n,3], yaw [n]), controller poses
-    ctrl_pos [n,2,3], ctrl_rot [n,2,4] (left, right), masks [n,2]. Fallbacks as in C#: non-finite x entries
+    ctrl_pos [n,2,3], ctrl_rot [n,2,4] (left, right), masks [n,2], optional head_target [n,3] (the head joint
+    from the HMD, ``head_from_hmd``; None: no head anchor). Fallbacks as in C#: non-finite x entries
     count as 0 (zero rot6d blocks decode to identity); a controller with a non-finite pose counts as masked;
-    contacts are clamped to [0, 1]."""
+    a non-finite head target anchors nothing; contacts are clamped to [0, 1]."""
     if ik_settings is None:
         ik_settings = IkSettings()
     x = np.nan_to_num(np.asarray(x, dtype=np.float64), nan=0.0, posinf=0.0, neginf=0.0)
@@ -231,12 +246,23 @@ def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_setti
 
     # Torso (and the limbs' roots) by FK; limb rotations are still identity, so only their parents are valid.
     pos, glob = B.fk(offsets, p0, local)
+    # Head anchor (model.md step 2b): the torso moves so that its head meets the HMD's; the legs keep their
+    # targets, so the knees take up the difference instead of the feet leaving (or entering) the floor.
+    p0_legs = p0
+    w_head = ik_settings.head_anchor_weight
+    w_head = min(max(w_head, 0.0), 1.0) if np.isfinite(w_head) else 1.0
+    if head_target is not None and w_head > 0.0:
+        delta = np.asarray(head_target, dtype=np.float64).reshape(n, 3) - pos[:, 15]
+        delta = np.where(np.all(np.isfinite(delta), axis=-1, keepdims=True), delta, 0.0)
+        p0 = p0 + w_head * delta
+        pos, glob = B.fk(offsets, p0, local)
 
     for limb, (a, b, c) in enumerate(B.LIMBS):
         st = ik_settings.limbs[limb]
         pa = B.PARENTS[a]
-        mid_t = p0 + R.rotate(yq, x[:, _REL_START[b]:_REL_START[b] + 3])
-        child_t = p0 + R.rotate(yq, x[:, _REL_START[c]:_REL_START[c] + 3])
+        base = p0 if limb in (B.LEFT_ARM, B.RIGHT_ARM) else p0_legs
+        mid_t = base + R.rotate(yq, x[:, _REL_START[b]:_REL_START[b] + 3])
+        child_t = base + R.rotate(yq, x[:, _REL_START[c]:_REL_START[c] + 3])
         if limb in (B.LEFT_ARM, B.RIGHT_ARM):
             k = 0 if limb == B.LEFT_ARM else 1
             s = 103 + 3 * k

@@ -14,7 +14,7 @@ import os
 import sys
 import time
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 import torch
@@ -24,9 +24,11 @@ from .diffusion import T, Schedule, ddim_sample
 from .model import COND_DIM, MASK, X_DIM, EgoMDM, count_parameters, normalisation_stats, parameter_split
 from .masking import apply_mask, mask_sequence, mask_window
 from .rng import Pcg32
+from . import timewarp
 from .sampling import load_checkpoint
 
 SPLIT_TRAIN, SPLIT_HELDOUT, SPLIT_VAL = 0, 1, 2
+SPLIT_STYLE_VAL = 3  # training styles set aside by the config's val_styles (trainer only, not in the cache)
 
 
 # ---- data --------------------------------------------------------------------------------------------
@@ -37,6 +39,7 @@ class MotionData:
     clip_start: np.ndarray  # [M]
     clip_len: np.ndarray    # [M]
     clip_split: np.ndarray  # [M]
+    clip_style: Optional[np.ndarray] = None  # [M] str (caches from dataset.py have it)
 
     def clips(self, split: int) -> np.ndarray:
         return np.nonzero(self.clip_split == split)[0]
@@ -51,10 +54,27 @@ def load_cache(path: str) -> MotionData:
         data = MotionData(cond=np.ascontiguousarray(z["cond"], dtype=np.float32),
                           x=np.ascontiguousarray(z["x"], dtype=np.float32),
                           clip_start=z["clip_start"].astype(np.int64), clip_len=z["clip_len"].astype(np.int64),
-                          clip_split=z["clip_split"].astype(np.int64))
+                          clip_split=z["clip_split"].astype(np.int64),
+                          clip_style=z["clip_style"].astype(str) if "clip_style" in z.files else None)
     if data.cond.shape[1] != COND_DIM or data.x.shape[1] != X_DIM:
         raise ValueError(f"{path}: cond/x widths {data.cond.shape[1]}/{data.x.shape[1]}, expected {COND_DIM}/{X_DIM}")
     return data
+
+
+def set_aside_styles(data: MotionData, styles: Sequence[str]) -> int:
+    """Moves the train clips of ``styles`` to the style-val split (model selection on an unseen training
+    style, so the held-out split stays a test); returns how many clips moved."""
+    if not styles:
+        return 0
+    if data.clip_style is None:
+        raise ValueError("val_styles needs a cache with clip_style (rebuild it with egomdm_train.dataset)")
+    known = set(np.unique(data.clip_style[data.clip_split == SPLIT_TRAIN]).tolist())
+    missing = [st for st in styles if st not in known]
+    if missing:
+        raise ValueError(f"val_styles {missing} are not train styles of this cache (train styles: {sorted(known)})")
+    sel = (data.clip_split == SPLIT_TRAIN) & np.isin(data.clip_style, list(styles))
+    data.clip_split = np.where(sel, SPLIT_STYLE_VAL, data.clip_split)
+    return int(sel.sum())
 
 
 def synthetic_data(clips: int = 24, seed: int = 0, min_len: int = 60, max_len: int = 300) -> MotionData:
@@ -101,8 +121,13 @@ def epoch_windows(data: MotionData, window: int, seed: int, epoch: int) -> np.nd
     return out[rng.permutation(len(out))]
 
 
-def gather_batch(data: MotionData, wins: np.ndarray, window: int, burn_in: int, mask_seeds: List[int]):
-    """Arrays for a batch of windows: burn-in cond, window cond (masked), x, loss mask, burn-in validity."""
+def gather_batch(data: MotionData, wins: np.ndarray, window: int, burn_in: int, mask_seeds: List[int],
+                 speeds: Optional[Sequence[float]] = None):
+    """Arrays for a batch of windows: burn-in cond, window cond (masked), x, loss mask, burn-in validity.
+
+    ``speeds`` (one per window, default 1) plays each window faster or slower (timewarp.py); the window
+    keeps its start where the clip allows and moves back where a fast window would run past the clip's end.
+    """
     b = len(wins)
     cond_w = np.zeros((b, window, COND_DIM), dtype=np.float32)
     x_w = np.zeros((b, window, X_DIM), dtype=np.float32)
@@ -111,14 +136,28 @@ def gather_batch(data: MotionData, wins: np.ndarray, window: int, burn_in: int, 
     has_burn = np.zeros(b, dtype=np.float32)
     for i, (c, s) in enumerate(wins):
         base, L = int(data.clip_start[c]), int(data.clip_len[c])
-        n = min(window, L - s)
-        rows = slice(base + s, base + s + n)
-        cond = data.cond[rows]
+        f = 1.0 if speeds is None else timewarp.fit_speed(float(speeds[i]), L, min(window, L))
+        if f == 1.0:
+            n = min(window, L - s)
+            rows = slice(base + s, base + s + n)
+            cond = data.cond[rows]
+            x = data.x[rows]
+        else:
+            n = min(window, int(math.floor((L - 1) / f + 1e-9)) + 1)
+            start = min(float(s), L - 1 - f * (n - 1))
+            pos = timewarp.positions(start, f, n)
+            clip_rows = slice(base, base + L)
+            cond = timewarp.warp_cond(data.cond[clip_rows], pos, f)
+            x = timewarp.sample_rows(data.x[clip_rows], pos)
         cond_w[i, :n] = apply_mask(cond, window_mask(mask_seeds[i], n))
-        x_w[i, :n] = data.x[rows]
+        x_w[i, :n] = x
         valid[i, :n] = 1.0
-        if burn_in > 0 and s >= burn_in:
+        if burn_in > 0 and f == 1.0 and s >= burn_in:
             cond_b[i] = data.cond[base + s - burn_in: base + s]
+            has_burn[i] = 1.0
+        elif burn_in > 0 and f != 1.0 and start >= f * burn_in:
+            pos_b = timewarp.positions(start - f * burn_in, f, burn_in)
+            cond_b[i] = timewarp.warp_cond(data.cond[base:base + L], pos_b, f)
             has_burn[i] = 1.0
     return cond_w, x_w, valid, cond_b, has_burn
 
@@ -176,7 +215,9 @@ def proxy_mpjpe_cm(pred_x: np.ndarray, gt_x: np.ndarray) -> float:
 @torch.no_grad()
 def evaluate_proxy(model: EgoMDM, data: MotionData, split: int, cfg: TrainConfig, masked: bool,
                    device: torch.device) -> Optional[float]:
-    clips = data.clips(split)[: cfg.eval_clips]
+    clips = data.clips(split)
+    if len(clips) > cfg.eval_clips:  # evenly spread: the cache is ordered by action and style
+        clips = clips[np.unique(np.round(np.linspace(0, len(clips) - 1, cfg.eval_clips)).astype(int))]
     if len(clips) == 0:
         return None
     model.eval()
@@ -264,6 +305,9 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
     """Trains until the time budget, ``max_steps`` or ``cfg.total_steps``; returns a summary dict."""
     torch.manual_seed(cfg.seed)
     dev = torch.device(device)
+    moved = set_aside_styles(data, cfg.val_styles)
+    if moved and not quiet:
+        print(f"style-val: {moved} clips of {', '.join(cfg.val_styles)} set aside from training", flush=True)
     os.makedirs(run_dir, exist_ok=True)
     last_path, best_path = os.path.join(run_dir, "last.pt"), os.path.join(run_dir, "best.pt")
     log_path = os.path.join(run_dir, "log.jsonl")
@@ -328,8 +372,11 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
                "val_cm": evaluate_proxy(model, data, SPLIT_VAL, cfg, False, dev),
                "heldout_cm": evaluate_proxy(model, data, SPLIT_HELDOUT, cfg, False, dev),
                "heldout_masked_cm": evaluate_proxy(model, data, SPLIT_HELDOUT, cfg, True, dev)}
+        if cfg.val_styles:
+            rec["style_val_cm"] = evaluate_proxy(model, data, SPLIT_STYLE_VAL, cfg, False, dev)
         model.train()
-        score = rec["val_cm"] if rec["val_cm"] is not None else rec["heldout_cm"]
+        # best.pt: an unseen training style when the config sets one aside, else the random-val split
+        score = next((rec[k] for k in ("style_val_cm", "val_cm", "heldout_cm") if rec.get(k) is not None), None)
         if score is not None and score < best:
             best = score
             save_checkpoint(best_path, state())
@@ -358,7 +405,11 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
         batch = wins[cursor: cursor + cfg.batch]
         seeds = [mask_seed_for(cfg, epoch, cursor + i) for i in range(len(batch))]
         cursor += len(batch)
-        cond_w, x_w, valid, cond_b, has_burn = gather_batch(data, batch, cfg.window, cfg.burn_in, seeds)
+        speeds = None
+        if (cfg.speed_min, cfg.speed_max) != (1.0, 1.0):
+            speeds = [timewarp.draw_speed(np.random.default_rng([sd, 0x5BEED]), cfg.speed_min, cfg.speed_max)
+                      for sd in seeds]
+        cond_w, x_w, valid, cond_b, has_burn = gather_batch(data, batch, cfg.window, cfg.burn_in, seeds, speeds)
         cond_w, x_w = torch.from_numpy(cond_w).to(dev), torch.from_numpy(x_w).to(dev)
         valid, has_burn = torch.from_numpy(valid).to(dev), torch.from_numpy(has_burn).to(dev)
         h0 = None

@@ -24,7 +24,8 @@ def _scene(seed=0, n=120):
     root = rng.normal(size=(n, 3))
     pos, glob = B.fk(o, root, q)
     dev = np.zeros((n, 3, 7))
-    dev[:, 0, :3] = pos[:, 15] + R.rotate(glob[:, 15], [0, 0.08, 0.09])
+    # the HMD as devices.synthesize places it, so the decoder's head anchor (head_from_hmd) is exact
+    dev[:, 0, :3] = pos[:, 15] + R.rotate(glob[:, 15], np.array([0, 0.08, 0.09]) * B.height(o) / 1.70)
     dev[:, 0, 3:] = glob[:, 15]
     for side, wrist in ((1, 20), (2, 21)):
         dev[:, side, 3:] = glob[:, wrist]
@@ -186,3 +187,52 @@ def test_golden_decode_file_is_reproducible_and_sane(tmp_path):
     p = fresh["positions_2"].reshape(22, 3)
     lu, ll = np.linalg.norm(o[19]), np.linalg.norm(o[21])
     assert abs(np.linalg.norm(p[21] - p[17]) - (lu + ll) * 0.9999) < 1e-9
+
+
+def test_golden_decode_anchored_cases_put_the_head_at_the_hmd(tmp_path):
+    import os
+    from egomdm_train import golden_decode as G
+    from egomdm_train.golden_format import read_golden
+    G.write(str(tmp_path))
+    g = read_golden(os.path.join(str(tmp_path), G.NAME))
+    o = g["body_offsets"].reshape(22, 3)
+    for i in range(int(g["cases"][0])):
+        hmd = g[f"hmd_{i}"]
+        head = S.head_from_hmd(hmd[None, :3], hmd[None, 3:], o)[0]
+        p = g[f"anchored_positions_{i}"].reshape(22, 3)
+        assert np.linalg.norm(p[15] - head) < 1e-9, i
+        for j in range(1, 22):
+            assert abs(np.linalg.norm(p[j] - p[B.PARENTS[j]]) - np.linalg.norm(o[j])) < 1e-9
+    # case 8: HMD 12 cm down: the torso follows it, the ankles stay on their (reachable) targets
+    free, anch = g["positions_8"].reshape(22, 3), g["anchored_positions_8"].reshape(22, 3)
+    assert anch[0, 1] < free[0, 1] - 0.08
+    for ankle in (7, 8):
+        assert np.linalg.norm(anch[ankle] - free[ankle]) < 1e-6
+    # case 9: HMD 25 cm up: the legs are stretched to their reach cap and the ankles are lifted
+    anch = g["anchored_positions_9"].reshape(22, 3)
+    for hip, knee, ankle in ((1, 4, 7), (2, 5, 8)):
+        reach = (np.linalg.norm(o[knee]) + np.linalg.norm(o[ankle])) * 0.9999
+        assert abs(np.linalg.norm(anch[ankle] - anch[hip]) - reach) < 1e-9
+
+
+def test_head_anchor_weight_zero_or_no_target_changes_nothing():
+    rng = np.random.default_rng(5)
+    o = B.default_offsets()
+    n = 6
+    x = rng.normal(scale=0.2, size=(n, 125))
+    x[:, 7:55] = np.tile(np.array([1.0, 0, 0, 0, 1.0, 0]), 8)
+    origin = rng.normal(size=(n, 3)); origin[:, 1] = 0.0
+    yaw = rng.uniform(-3, 3, size=n)
+    cpos, crot = rng.normal(size=(n, 2, 3)), R.normalize(rng.normal(size=(n, 2, 4)))
+    masks = np.ones((n, 2))
+    head = rng.normal(size=(n, 3))
+    free = S.decode_in_frame(x, origin, yaw, cpos, crot, masks, o)["positions"]
+    off = S.IkSettings(head_anchor_weight=0.0)
+    np.testing.assert_array_equal(S.decode_in_frame(x, origin, yaw, cpos, crot, masks, o, off, head)["positions"], free)
+    nan_head = np.full((n, 3), np.nan)
+    np.testing.assert_array_equal(S.decode_in_frame(x, origin, yaw, cpos, crot, masks, o, None, nan_head)["positions"],
+                                  free)
+    half = S.decode_in_frame(x, origin, yaw, cpos, crot, masks, o, S.IkSettings(head_anchor_weight=0.5), head)
+    full = S.decode_in_frame(x, origin, yaw, cpos, crot, masks, o, None, head)
+    np.testing.assert_allclose(full["positions"][:, 15], head, atol=1e-9)
+    np.testing.assert_allclose(half["positions"][:, 15], 0.5 * (head + free[:, 15]), atol=1e-9)

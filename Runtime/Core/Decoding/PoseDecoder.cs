@@ -21,17 +21,43 @@ namespace EgoMDM.Core
         }
 
         /// <summary>
+        /// Decodes with the head anchored to the HMD (step 2b, <see cref="IkSettings.headAnchorWeight"/>): the runtime's
+        /// call. The HMD's position counts whether or not it is tracked (a headset holds its last pose); a non-finite
+        /// HMD pose anchors nothing.
+        /// </summary>
+        public static void Decode(ReadOnlySpan<float> x0, in CanonicalFrame frame, in DevicePose hmd, in DevicePose left,
+            in DevicePose right, in BodyShape shape, in IkSettings settings, ref BodyPose pose)
+        {
+            Vec3 head = HeadAnchor.HeadFromHmd(hmd.position, hmd.rotation, shape);
+            Decode(x0, frame, left.position, left.rotation, left.isTracked, right.position, right.rotation, right.isTracked,
+                head, shape, settings, ref pose);
+        }
+
+        /// <summary>Decodes one frame without a head anchor (the network's own head height); see the overload with
+        /// <c>headTarget</c>.</summary>
+        public static void Decode(ReadOnlySpan<float> x0, in CanonicalFrame frame,
+            Vec3 leftPosition, Quat leftRotation, bool leftTracked,
+            Vec3 rightPosition, Quat rightRotation, bool rightTracked,
+            in BodyShape shape, in IkSettings settings, ref BodyPose pose)
+        {
+            Decode(x0, frame, leftPosition, leftRotation, leftTracked, rightPosition, rightRotation, rightTracked,
+                new Vec3(float.NaN, float.NaN, float.NaN), shape, settings, ref pose);
+        }
+
+        /// <summary>
         /// Decodes one frame. Fallbacks, each keeping the output finite: entries of x0 that are not finite, or missing
         /// because x0 is shorter than 125, count as 0 (a zero rot6d block decodes to identity); a frame with a
         /// non-finite origin or rotation is rebuilt from its yaw (origin 0 if that is not finite either, yaw 0 if it is
         /// not finite); an invalid shape (<see cref="BodyShape.IsValid"/>) is replaced by <see cref="BodyShape.Default"/>;
         /// a controller whose position or rotation is not finite counts as untracked (masked); contact probabilities
-        /// are clamped to [0, 1]. IK settings are sanitised (<see cref="LimbSettings.Sanitized"/>).
+        /// are clamped to [0, 1]; a non-finite <paramref name="headTarget"/> (the head joint from the HMD,
+        /// <see cref="HeadAnchor.HeadFromHmd"/>) anchors nothing. IK settings are sanitised
+        /// (<see cref="LimbSettings.Sanitized"/>, <see cref="IkSettings.SanitizedHeadAnchorWeight"/>).
         /// </summary>
         public static void Decode(ReadOnlySpan<float> x0, in CanonicalFrame frame,
             Vec3 leftPosition, Quat leftRotation, bool leftTracked,
             Vec3 rightPosition, Quat rightRotation, bool rightTracked,
-            in BodyShape shape, in IkSettings settings, ref BodyPose pose)
+            Vec3 headTarget, in BodyShape shape, in IkSettings settings, ref BodyPose pose)
         {
             Span<float> x = stackalloc float[SampleLayout.Size];
             int n = Math.Min(x0.Length, SampleLayout.Size);
@@ -55,6 +81,18 @@ namespace EgoMDM.Core
             Span<Quat> glob = stackalloc Quat[Skeleton.JointCount];
             ForwardKinematics.Compute(body, p0, Quat.Identity, local, pos, glob);
 
+            // Step 2b, head anchor: the torso moves so that its head meets the HMD's. The legs keep their targets
+            // (relative to the unmoved pelvis), so the knees take up the difference instead of the feet leaving or
+            // entering the floor.
+            Vec3 p0Legs = p0;
+            float headWeight = settings.SanitizedHeadAnchorWeight;
+            Vec3 headDelta = headTarget - pos[(int)Joint.Head];
+            if (headWeight > 0f && headDelta.IsFinite)
+            {
+                p0 = p0 + headDelta * headWeight;
+                ForwardKinematics.Compute(body, p0, Quat.Identity, local, pos, glob);
+            }
+
             bool leftOk = leftTracked && leftPosition.IsFinite && leftRotation.IsFinite;
             bool rightOk = rightTracked && rightPosition.IsFinite && rightRotation.IsFinite;
 
@@ -65,8 +103,9 @@ namespace EgoMDM.Core
                 int a = Skeleton.LimbParent(limb), b = Skeleton.LimbMid(limb), c = Skeleton.LimbChild(limb);
                 int pa = Skeleton.Parent(a);
                 LimbSettings st = settings.Get(limb).Sanitized();
-                Vec3 midTarget = p0 + yRot * Read3(x, SampleLayout.RelativePosition(SampleLayout.RelativeIndexOf(b)));
-                Vec3 childTarget = p0 + yRot * Read3(x, SampleLayout.RelativePosition(SampleLayout.RelativeIndexOf(c)));
+                Vec3 targetBase = Skeleton.IsArm(limb) ? p0 : p0Legs;
+                Vec3 midTarget = targetBase + yRot * Read3(x, SampleLayout.RelativePosition(SampleLayout.RelativeIndexOf(b)));
+                Vec3 childTarget = targetBase + yRot * Read3(x, SampleLayout.RelativePosition(SampleLayout.RelativeIndexOf(c)));
                 Vec3 pole;
                 if (Skeleton.IsArm(limb))
                 {

@@ -266,7 +266,7 @@ namespace EgoMDM.Core
             long t2 = Stopwatch.GetTimestamp();
 
             BodyPose pose = default;
-            PoseDecoder.Decode(_sample, frame, left, right, _settings.shape, _settings.ik, ref pose);
+            PoseDecoder.Decode(_sample, frame, head, left, right, _settings.shape, _settings.ik, ref pose);
             PushPose(pose, t);
             long t3 = Stopwatch.GetTimestamp();
             _timings = new TickTimings

@@ -14,6 +14,12 @@ namespace EgoMDM.Tests
     {
         const float PositionTolerance = 1e-5f;
         const float RotationTolerance = 1e-5f;
+        // The anchored path runs one more float32 FK before the IK. In case 4 ("degenerate_targets") the left ankle's
+        // target is the unmoved hip, so after the anchor it lies a few millimetres from the moved hip and the leg's
+        // direction is ill-conditioned: float32 rounding shows at 4e-5 there (seen), so that case gets 1e-4.
+        const float AnchoredRotationTolerance = 2e-5f;
+        const int IllConditionedCase = 4;
+        const float IllConditionedTolerance = 1e-4f;
 
         [Test]
         public void DecoderMatchesTheTrainerOnEveryGoldenCase()
@@ -43,6 +49,41 @@ namespace EgoMDM.Tests
                     Assert.That(Vec3.Distance(pose.Position(j), ep), Is.LessThan(PositionTolerance),
                         $"case {i} joint {Skeleton.Name(j)}: {pose.Position(j)} vs {ep}");
                     Assert.That(MathTestUtil.QuatDistance(pose.Local(j), eq), Is.LessThan(RotationTolerance),
+                        $"case {i} joint {Skeleton.Name(j)}: {pose.Local(j)} vs {eq}");
+                }
+            }
+        }
+
+        [Test]
+        public void HeadAnchoredDecoderMatchesTheTrainerOnEveryGoldenCase()
+        {
+            GoldenFile g = GoldenFile.Load("decode.txt");
+            BodyShape shape = BodyShape.FromOffsets(g.GetFloats("body_offsets"));
+            int count = (int)g.Scalar("cases");
+            IkSettings ik = IkSettings.Default;
+            for (int i = 0; i < count; i++)
+            {
+                Assert.That(g.Has("hmd_" + i), "decode.txt has no hmd_" + i + ": regenerate it with golden_decode");
+                float[] f = g.GetFloats("frame_" + i);
+                var frame = new CanonicalFrame(new Vec3(f[0], f[1], f[2]), f[3]);
+                float[] c = g.GetFloats("ctrl_" + i);
+                var left = new DevicePose(new Vec3(c[0], c[1], c[2]), new Quat(c[3], c[4], c[5], c[6]), c[7] > 0.5f, 0);
+                var right = new DevicePose(new Vec3(c[8], c[9], c[10]), new Quat(c[11], c[12], c[13], c[14]), c[15] > 0.5f, 0);
+                float[] h = g.GetFloats("hmd_" + i);
+                var hmd = new DevicePose(new Vec3(h[0], h[1], h[2]), new Quat(h[3], h[4], h[5], h[6]), true, 0);
+                var pose = new BodyPose();
+                PoseDecoder.Decode(g.GetFloats("x0_" + i), frame, hmd, left, right, shape, ik, ref pose);
+                float[] p = g.GetFloats("anchored_positions_" + i);
+                float[] q = g.GetFloats("anchored_local_" + i);
+                float posTol = i == IllConditionedCase ? IllConditionedTolerance : PositionTolerance;
+                float rotTol = i == IllConditionedCase ? IllConditionedTolerance : AnchoredRotationTolerance;
+                for (int j = 0; j < Skeleton.JointCount; j++)
+                {
+                    var ep = new Vec3(p[3 * j], p[3 * j + 1], p[3 * j + 2]);
+                    var eq = new Quat(q[4 * j], q[4 * j + 1], q[4 * j + 2], q[4 * j + 3]);
+                    Assert.That(Vec3.Distance(pose.Position(j), ep), Is.LessThan(posTol),
+                        $"case {i} joint {Skeleton.Name(j)}: {pose.Position(j)} vs {ep}");
+                    Assert.That(MathTestUtil.QuatDistance(pose.Local(j), eq), Is.LessThan(rotTol),
                         $"case {i} joint {Skeleton.Name(j)}: {pose.Local(j)} vs {eq}");
                 }
             }

@@ -111,13 +111,11 @@ namespace EgoMDM.Tests
             var rng = new Pcg32(4);
             DdimSampler.FillNoise(ref rng, x);
             DdimSampler.Sample(oracle, schedule, 5, ReadOnlySpan<float>.Empty, x, result); // warm up JIT
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 100; i++)
+            AllocationMeter.AssertNoAllocation(100, i =>
             {
                 DdimSampler.FillNoise(ref rng, x);
                 DdimSampler.Sample(oracle, schedule, 5, ReadOnlySpan<float>.Empty, x, result);
-            }
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+            }, "DdimSampler.FillNoise + Sample");
         }
     }
 }

@@ -217,10 +217,11 @@ namespace EgoMDM.Tests
             Vec3[] gt = Filled(Vec3.Zero), p = Filled(new Vec3(0, 1, 0));
             for (int i = 0; i < 10; i++) acc.Add(p, gt, i % 2 == 0, true);
             acc.Result(); // warm up JIT
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 1000; i++) acc.Add(p, gt, i % 2 == 0, true);
-            acc.Result();
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+            AllocationMeter.AssertNoAllocation(1000, i =>
+            {
+                acc.Add(p, gt, i % 2 == 0, true);
+                if (i % 100 == 0) acc.Result();
+            }, "MetricAccumulator.Add + Result");
         }
     }
 }

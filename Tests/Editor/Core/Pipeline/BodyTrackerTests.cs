@@ -9,8 +9,8 @@ namespace EgoMDM.Tests
         const double Dt = 1.0 / 60.0;
         static readonly Quat Facing = Quat.YawRotation(0.3f);
 
-        // With an identity normalisation and a zero clean sample, the decoded pelvis sits at the canonical origin,
-        // i.e. right below the head: an easy reference for where each tick put the body.
+        // With an identity normalisation and a zero clean sample the decoded body stands upright, and the head anchor
+        // puts its head joint where the HMD says (Anchor): an easy reference for where each tick put the body.
         static BodyTracker Create(out CountingEncoder encoder, out OracleDenoiser denoiser, int steps = 2)
         {
             encoder = new CountingEncoder();
@@ -22,6 +22,10 @@ namespace EgoMDM.Tests
         }
 
         static BodyTracker Create(int steps = 2) => Create(out _, out _, steps);
+
+        static Vec3 Anchor(Vec3 hmd) => HeadAnchor.HeadFromHmd(hmd, Facing, BodyTrackerSettings.Default.shape);
+
+        static Vec3 HeadOf(in BodyPose pose) => pose.Position((int)Joint.Head);
 
         static void Feed(BodyTracker t, double time, Vec3 head, bool leftOn = true, bool rightOn = true)
         {
@@ -50,9 +54,10 @@ namespace EgoMDM.Tests
             Assert.AreEqual(61, tracker.Counters.ticks, "ticks at 10 + k/60 for k = 0..60");
             Assert.AreEqual(11.0, tracker.CurrentTime, 1e-9);
             Assert.AreEqual(273, tracker.Counters.acceptedSamples);
-            Vec3 pelvis = tracker.CurrentPose.Position(0);
-            Assert.AreEqual(Walk(11.0).x, pelvis.x, 1e-4);
-            Assert.AreEqual(Walk(11.0).z, pelvis.z, 1e-4);
+            Vec3 head = HeadOf(tracker.CurrentPose);
+            Assert.AreEqual(Anchor(Walk(11.0)).x, head.x, 1e-4);
+            Assert.AreEqual(Anchor(Walk(11.0)).y, head.y, 1e-4);
+            Assert.AreEqual(Anchor(Walk(11.0)).z, head.z, 1e-4);
         }
 
         [Test]
@@ -247,7 +252,7 @@ namespace EgoMDM.Tests
             for (int k = 0; k < 3; k++)
                 Assert.AreEqual(0f, tracker.LastCondition[ConditionLayout.HeadLinearVelocity + k], "head linvel " + k);
             Assert.AreEqual(0f, tracker.LastCondition[ConditionLayout.LeftLinearVelocity]);
-            Assert.AreEqual(Walk(t).x + 3f, tracker.CurrentPose.Position(0).x, 1e-4, "the body is at the new place");
+            Assert.AreEqual(Anchor(Walk(t)).x + 3f, HeadOf(tracker.CurrentPose).x, 1e-4, "the body is at the new place");
             // A normal step afterwards is not another teleport.
             Feed(tracker, t + Dt, Walk(t + Dt) + new Vec3(3f, 0f, -2f));
             tracker.Update(t + Dt);
@@ -280,15 +285,15 @@ namespace EgoMDM.Tests
             var pose = new BodyPose();
             double t2 = 2 * Dt, t3 = 3 * Dt;
             Assert.IsTrue(tracker.Sample(t2 + 0.25 * Dt, ref pose));
-            float expectX = Walk(t2).x + 0.25f * (Walk(t3).x - Walk(t2).x);
-            Assert.AreEqual(expectX, pose.rootPosition.x, 1e-5);
+            float expectX = Anchor(Walk(t2)).x + 0.25f * (Anchor(Walk(t3)).x - Anchor(Walk(t2)).x);
+            Assert.AreEqual(expectX, HeadOf(pose).x, 1e-5);
             BodyShape shape = tracker.Settings.shape;
             for (int j = 1; j < Skeleton.JointCount; j++)
                 Assert.AreEqual(shape.BoneLength(j), Vec3.Distance(pose.Position(j), pose.Position(Skeleton.Parent(j))), 1e-4, "bone " + j);
             tracker.Sample(t3 + 1.0, ref pose);
             Assert.AreEqual(tracker.CurrentPose.rootPosition, pose.rootPosition, "no extrapolation");
             tracker.Sample(0.0, ref pose);
-            Assert.AreEqual(Walk(t2).x, pose.rootPosition.x, 1e-5, "clamped to the previous tick");
+            Assert.AreEqual(Anchor(Walk(t2)).x, HeadOf(pose).x, 1e-5, "clamped to the previous tick");
         }
 
         static BodyPose _scratch;

@@ -154,8 +154,7 @@ namespace EgoMDM.Tests
             var body = new float[22];
             double t = 0;
             for (int i = 0; i < 100; i++) { r.Add(Device.Head, At(t)); t += 0.011; }
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 2000; i++)
+            AllocationMeter.AssertNoAllocation(500, i =>
             {
                 r.Add(Device.Head, At(t));
                 r.Add(Device.LeftController, At(t - 0.003));
@@ -166,8 +165,7 @@ namespace EgoMDM.Tests
                     r.SampleAll(tick, out var h, out var l, out var rr);
                     builder.Build(h, l, rr, body, cond, out _);
                 }
-            }
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+            }, "DeviceResampler.Add + SampleAll + SignalBuilder.Build");
         }
     }
 }

@@ -187,14 +187,11 @@ namespace EgoMDM.Tests
             var cond = new float[ConditionLayout.Size];
             var h = Pose(new Vec3(0, 1.6f, 0), Quat.YawRotation(0.3f));
             var l = Pose(new Vec3(0.2f, 1.1f, 0.3f), Quat.YawRotation(1.3f));
-            builder.Build(h, l, l, Body, cond, out _);
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 1000; i++)
+            AllocationMeter.AssertNoAllocation(1000, i =>
             {
                 h.position.x += 0.001f;
                 builder.Build(h, l, l, Body, cond, out _);
-            }
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+            }, "SignalBuilder.Build");
         }
 
         [Test, Category("Golden")]
