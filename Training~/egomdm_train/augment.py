@@ -1,13 +1,20 @@
-"""Body-scale augmentation (Documentation~/body-model.md): new proportions for an existing motion.
+"""Body augmentation (Documentation~/body-model.md): new proportions, and a new posture, for an existing motion.
 
-Local rotations stay as they are, so bone directions are unchanged; the root translation follows the leg
-length so that feet keep (roughly) their contact with the ground, and the floor is re-levelled afterwards.
+Body scale: local rotations stay as they are, so bone directions are unchanged; the root translation follows
+the leg length so that feet keep (roughly) their contact with the ground, and the floor is re-levelled.
+
+Posture: a constant forward (or backward) bend of the spine, with the neck and head turned back so the gaze
+stays where it was. Why: the training styles all stand upright, and a model trained on them puts the pelvis
+under the head; on the held-out ``elderly`` style that left a 5.7 cm forward bias of the pelvis and knees
+(regression baseline, canonical frame), nearly all of its error there. A stooped body lowers and advances the
+head relative to the feet, which the HMD and the body height do show.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from . import body
+from . import rotations as R
 from .retarget import Motion, level_floor
 
 HEIGHT_RANGE = (1.05, 1.95)
@@ -22,6 +29,12 @@ GROUPS = {
     "width": (1, 2, 13, 14, 16, 17),
 }
 _LEG_CHAIN = (1, 4, 7)  # hip offset (its vertical part matters too), thigh, shin
+
+POSTURE_PROBABILITY = 0.5          # share of scaled variants that also get a spine bend
+SPINE_BEND_RANGE = (-10.0, 35.0)   # degrees over spine1..spine3: slight extension to a pronounced stoop
+_SPINE = (3, 6, 9)
+_NECK_HEAD = (12, 15)
+_LATERAL = np.array([1.0, 0.0, 0.0])  # +X of the parent frame: a positive angle bends towards +Z (forward)
 
 
 def leg_length(offsets: np.ndarray) -> float:
@@ -55,5 +68,23 @@ def apply_body(motion: Motion, new_offsets: np.ndarray) -> Motion:
                   root=level_floor(new_offsets, motion.local_rot, root), fps=motion.fps)
 
 
+def bend_spine(motion: Motion, degrees: float) -> Motion:
+    """The motion with the spine bent forward by ``degrees`` (shared by spine1..3, about each parent's lateral
+    axis) and the same angle taken back by the neck and head, so the head's orientation is nearly unchanged;
+    pelvis and legs are untouched, the floor is re-levelled."""
+    a = np.deg2rad(degrees)
+    q = motion.local_rot.copy()
+    for j in _SPINE:
+        q[:, j] = R.mul(R.from_axis_angle(_LATERAL, a / len(_SPINE)), q[:, j])
+    for j in _NECK_HEAD:
+        q[:, j] = R.mul(R.from_axis_angle(_LATERAL, -a / len(_NECK_HEAD)), q[:, j])
+    return Motion(offsets=np.array(motion.offsets, dtype=np.float64), local_rot=q,
+                  root=level_floor(motion.offsets, q, motion.root.copy()), fps=motion.fps)
+
+
 def augment(motion: Motion, rng: np.random.Generator) -> Motion:
-    return apply_body(motion, random_body(motion.offsets, rng))
+    """A scaled body and, with probability POSTURE_PROBABILITY, a bent spine (angle uniform in SPINE_BEND_RANGE)."""
+    out = apply_body(motion, random_body(motion.offsets, rng))
+    if rng.random() < POSTURE_PROBABILITY:
+        out = bend_spine(out, rng.uniform(*SPINE_BEND_RANGE))
+    return out

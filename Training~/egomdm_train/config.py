@@ -43,7 +43,7 @@ class LossConfig:
 class TrainConfig:
     name: str = "default"
     seed: int = 1
-    cache: str = "Training~/cache/dataset-v1.npz"
+    cache: str = "Training~/cache/dataset-v2.npz"
     window: int = 120
     burn_in: int = 60                # frames run without gradient before a window (state not from zeros)
     batch: int = 32

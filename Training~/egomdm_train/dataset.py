@@ -1,6 +1,6 @@
 """The training cache: every mocap clip retargeted to our body, with synthetic devices, cond and x.
 
-    python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v1.npz [--variants 3]
+    python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v2.npz [--variants 3]
         [--amass DIR [--amass-up z|y] [--amass-heldout PATTERN ...]]
 
 Arrays are concatenated over frames (all at 60 fps); ``clip_start``/``clip_len`` index them per clip entry
@@ -225,6 +225,9 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
         "seed": seed, "frames": total, "clips": len(clips), "failed": failed, "splits": stats,
         "split_codes": {"train": 0, "heldout": 1, "random-val": 2},
         "heldout_styles": {k: list(v) for k, v in HELDOUT_STYLES.items()},
+        "augmentation": {"height_range": list(augment.HEIGHT_RANGE), "group_range": list(augment.GROUP_RANGE),
+                         "posture_probability": augment.POSTURE_PROBABILITY,
+                         "spine_bend_degrees": list(augment.SPINE_BEND_RANGE)},
         "devices": {"eye_offset": devices.EYE_OFFSET.tolist(), "grip_offsets": [g.tolist() for g in devices.GRIP_OFFSETS],
                     "nominal_height": devices.NOMINAL_HEIGHT, "noise": 0.0},
         "sources": {name: {"dataset": s.dataset, "licence": s.licence, "reference": [s.reference_clip, s.reference_frame]}
@@ -273,7 +276,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="egomdm_train.dataset")
     sub = ap.add_subparsers(dest="cmd", required=True)
     b = sub.add_parser("build", help="retarget all clips and write the cache")
-    b.add_argument("--out", default=os.path.join("Training~", "cache", "dataset-v1.npz"))
+    b.add_argument("--out", default=os.path.join("Training~", "cache", "dataset-v2.npz"))
     b.add_argument("--variants", type=int, default=3, help="scaled bodies per train clip besides the original")
     b.add_argument("--data-root", default=DEFAULT_DATA_ROOT)
     b.add_argument("--seed", type=int, default=0)

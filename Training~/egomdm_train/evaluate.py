@@ -1,7 +1,7 @@
 """Evaluates trained models on a dataset cache split: predicts x0 per clip, decodes it with the clip's body
 and the analytical IK, and reports the seed's metrics (metrics.py) as a Markdown table.
 
-    python3 -m egomdm_train.evaluate --model DIR --data Training~/cache/dataset-v1.npz --split heldout \
+    python3 -m egomdm_train.evaluate --model DIR --data Training~/cache/dataset-v2.npz --split heldout \
         --steps 2 5 10 50 100 --masking none|seed [--baseline DIR] [--max-clips N] [--json out.json]
 
 ``--masking seed`` masks the controllers' positions with the contract's synthetic generator (one Pcg32 per

@@ -1,7 +1,7 @@
 """Recorded sessions (.egosession, Documentation~/session-format.md) from mocap: what a headset and two
 controllers would have reported, with the true body as ground truth.
 
-    python3 -m egomdm_train.make_sessions --data Training~/cache/dataset-v1.npz --split heldout --out DIR \
+    python3 -m egomdm_train.make_sessions --data Training~/cache/dataset-v2.npz --split heldout --out DIR \
         [--max-seconds S] [--max-total-seconds T] [--clips NAME ...] [--device-rate HZ]
     python3 -m egomdm_train.make_sessions --bvh FILE.bvh [FILE.bvh ...] [--skeleton auto|bandai|cmu] --out DIR
 

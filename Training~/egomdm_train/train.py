@@ -500,7 +500,7 @@ def main(argv: Optional[List[str]] = None) -> None:
         cache = resolve_path(cfg.cache)
         if not os.path.isfile(cache):
             sys.exit(f"dataset cache {cache} not found: build it with "
-                     f"`python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v1.npz` (or use --synthetic)")
+                     f"`python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v2.npz` (or use --synthetic)")
         t0 = time.time()
         data = load_cache(cache)
         print(f"loaded {cache}: {data.cond.shape[0]:,} frames, {len(data.clip_len)} clips in {time.time() - t0:.0f} s",

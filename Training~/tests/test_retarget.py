@@ -97,7 +97,7 @@ def test_augmentation_keeps_directions_and_scales_lengths():
     m = retarget.Motion(offsets, local, retarget.level_floor(offsets, local, root), 60.0)
     heights = []
     for _ in range(20):
-        a = augment.augment(m, rs)
+        a = augment.apply_body(m, augment.random_body(m.offsets, rs))
         heights.append(body.height(a.offsets))
         np.testing.assert_array_equal(a.local_rot, m.local_rot)
         for j in range(1, 22):  # bone directions unchanged, lengths positive multiples
@@ -116,3 +116,34 @@ def test_augmentation_keeps_directions_and_scales_lengths():
     assert heights.min() >= 1.05 - 1e-9 and heights.max() <= 1.95 + 1e-9 and heights.std() > 0.1
     exact = augment.scaled_offsets(offsets, 1.5, {"legs": 1.1})
     assert abs(body.height(exact) - 1.5) < 1e-12
+
+
+def test_spine_bend_stoops_the_torso_and_keeps_the_gaze_and_legs():
+    rs = np.random.default_rng(4)
+    offsets = body.default_offsets()
+    local = R.from_rotvec(rs.normal(0, 0.1, (30, 22, 3)))
+    root = np.cumsum(rs.normal(0, 0.01, (30, 3)), axis=0) + [0.0, 0.9, 0.0]
+    m = retarget.Motion(offsets, local, retarget.level_floor(offsets, local, root), 60.0)
+    p0, g0 = m.fk()
+    fwd = np.array([0.0, 0.0, 1.0])
+    for deg in (30.0, -10.0):
+        b = augment.bend_spine(m, deg)
+        p1, g1 = b.fk()
+        # head forward (+Z of the pelvis frame) and lower for a forward bend, the reverse for an extension
+        rel0 = R.rotate(R.conj(g0[:, 0]), p0[:, 15] - p0[:, 0])
+        rel1 = R.rotate(R.conj(g1[:, 0]), p1[:, 15] - p1[:, 0])
+        if deg > 0:
+            assert np.all(rel1[:, 2] - rel0[:, 2] > 0.1)
+            assert np.mean(rel0[:, 1] - rel1[:, 1]) > 0.02
+        else:
+            assert np.all(rel1[:, 2] < rel0[:, 2] - 0.03)
+        # the gaze turns back: head forward within a few degrees of the original
+        c = np.sum(R.rotate(g0[:, 15], fwd) * R.rotate(g1[:, 15], fwd), axis=-1)
+        assert np.degrees(np.arccos(np.clip(c, -1, 1))).max() < 8.0
+        # legs and pelvis rotations untouched, floor at 0
+        for j in (0, 1, 2, 4, 5, 7, 8, 10, 11):
+            np.testing.assert_array_equal(b.local_rot[:, j], m.local_rot[:, j])
+        assert abs(p1[..., 1].min()) < 1e-9
+    # augment() bends about half of the variants
+    bent = sum(not np.array_equal(augment.augment(m, rs).local_rot, m.local_rot) for _ in range(200))
+    assert 70 < bent < 130
