@@ -28,29 +28,12 @@ namespace EgoMDM.Tests
             BodyShape shape = BodyShape.FromOffsets(g.GetFloats("body_offsets"));
             int count = g.Has("cases") ? (int)g.Scalar("cases") : CountCases(g);
             Assert.That(count, Is.GreaterThan(0), "no cases in " + g.Path);
-            IkSettings ik = IkSettings.Default;
             for (int i = 0; i < count; i++)
             {
-                float[] f = g.GetFloats(g.Has("frame_" + i) ? "frame_" + i : "frame");
-                var frame = new CanonicalFrame(new Vec3(f[0], f[1], f[2]), f[3]);
-                float[] c = g.GetFloats(g.Has("ctrl_" + i) ? "ctrl_" + i : "ctrl");
-                var left = new DevicePose(new Vec3(c[0], c[1], c[2]), new Quat(c[3], c[4], c[5], c[6]), c[7] > 0.5f, 0);
-                var right = new DevicePose(new Vec3(c[8], c[9], c[10]), new Quat(c[11], c[12], c[13], c[14]), c[15] > 0.5f, 0);
-                float[] x0 = g.GetFloats("x0_" + i);
-                Assert.That(x0.Length, Is.EqualTo(SampleLayout.Size));
+                ReadCase(g, i, out float[] x0, out CanonicalFrame frame, out DevicePose left, out DevicePose right);
                 var pose = new BodyPose();
-                PoseDecoder.Decode(x0, frame, left, right, shape, ik, ref pose);
-                float[] p = g.GetFloats("positions_" + i);
-                float[] q = g.GetFloats("local_" + i);
-                for (int j = 0; j < Skeleton.JointCount; j++)
-                {
-                    var ep = new Vec3(p[3 * j], p[3 * j + 1], p[3 * j + 2]);
-                    var eq = new Quat(q[4 * j], q[4 * j + 1], q[4 * j + 2], q[4 * j + 3]);
-                    Assert.That(Vec3.Distance(pose.Position(j), ep), Is.LessThan(PositionTolerance),
-                        $"case {i} joint {Skeleton.Name(j)}: {pose.Position(j)} vs {ep}");
-                    Assert.That(MathTestUtil.QuatDistance(pose.Local(j), eq), Is.LessThan(RotationTolerance),
-                        $"case {i} joint {Skeleton.Name(j)}: {pose.Local(j)} vs {eq}");
-                }
+                PoseDecoder.Decode(x0, frame, left, right, shape, IkSettings.Default, ref pose);
+                AssertPose(g, "", i, pose, PositionTolerance, RotationTolerance);
             }
         }
 
@@ -60,32 +43,47 @@ namespace EgoMDM.Tests
             GoldenFile g = GoldenFile.Load("decode.txt");
             BodyShape shape = BodyShape.FromOffsets(g.GetFloats("body_offsets"));
             int count = (int)g.Scalar("cases");
-            IkSettings ik = IkSettings.Default;
             for (int i = 0; i < count; i++)
             {
                 Assert.That(g.Has("hmd_" + i), "decode.txt has no hmd_" + i + ": regenerate it with golden_decode");
-                float[] f = g.GetFloats("frame_" + i);
-                var frame = new CanonicalFrame(new Vec3(f[0], f[1], f[2]), f[3]);
-                float[] c = g.GetFloats("ctrl_" + i);
-                var left = new DevicePose(new Vec3(c[0], c[1], c[2]), new Quat(c[3], c[4], c[5], c[6]), c[7] > 0.5f, 0);
-                var right = new DevicePose(new Vec3(c[8], c[9], c[10]), new Quat(c[11], c[12], c[13], c[14]), c[15] > 0.5f, 0);
+                ReadCase(g, i, out float[] x0, out CanonicalFrame frame, out DevicePose left, out DevicePose right);
                 float[] h = g.GetFloats("hmd_" + i);
                 var hmd = new DevicePose(new Vec3(h[0], h[1], h[2]), new Quat(h[3], h[4], h[5], h[6]), true, 0);
                 var pose = new BodyPose();
-                PoseDecoder.Decode(g.GetFloats("x0_" + i), frame, hmd, left, right, shape, ik, ref pose);
-                float[] p = g.GetFloats("anchored_positions_" + i);
-                float[] q = g.GetFloats("anchored_local_" + i);
-                float posTol = i == IllConditionedCase ? IllConditionedTolerance : PositionTolerance;
-                float rotTol = i == IllConditionedCase ? IllConditionedTolerance : AnchoredRotationTolerance;
-                for (int j = 0; j < Skeleton.JointCount; j++)
-                {
-                    var ep = new Vec3(p[3 * j], p[3 * j + 1], p[3 * j + 2]);
-                    var eq = new Quat(q[4 * j], q[4 * j + 1], q[4 * j + 2], q[4 * j + 3]);
-                    Assert.That(Vec3.Distance(pose.Position(j), ep), Is.LessThan(posTol),
-                        $"case {i} joint {Skeleton.Name(j)}: {pose.Position(j)} vs {ep}");
-                    Assert.That(MathTestUtil.QuatDistance(pose.Local(j), eq), Is.LessThan(rotTol),
-                        $"case {i} joint {Skeleton.Name(j)}: {pose.Local(j)} vs {eq}");
-                }
+                PoseDecoder.Decode(x0, frame, hmd, left, right, shape, IkSettings.Default, ref pose);
+                bool ill = i == IllConditionedCase;
+                AssertPose(g, "anchored_", i, pose, ill ? IllConditionedTolerance : PositionTolerance,
+                    ill ? IllConditionedTolerance : AnchoredRotationTolerance);
+            }
+        }
+
+        static void ReadCase(GoldenFile g, int i, out float[] x0, out CanonicalFrame frame, out DevicePose left,
+            out DevicePose right)
+        {
+            float[] f = g.GetFloats(g.Has("frame_" + i) ? "frame_" + i : "frame");
+            frame = new CanonicalFrame(new Vec3(f[0], f[1], f[2]), f[3]);
+            float[] c = g.GetFloats(g.Has("ctrl_" + i) ? "ctrl_" + i : "ctrl");
+            left = new DevicePose(new Vec3(c[0], c[1], c[2]), new Quat(c[3], c[4], c[5], c[6]), c[7] > 0.5f, 0);
+            right = new DevicePose(new Vec3(c[8], c[9], c[10]), new Quat(c[11], c[12], c[13], c[14]), c[15] > 0.5f, 0);
+            x0 = g.GetFloats("x0_" + i);
+            Assert.That(x0.Length, Is.EqualTo(SampleLayout.Size));
+        }
+
+        /// <summary>Joint positions (m) and local rotations of case i against <c>{prefix}positions_i</c> and
+        /// <c>{prefix}local_i</c> (rotations up to sign).</summary>
+        static void AssertPose(GoldenFile g, string prefix, int i, in BodyPose pose, float positionTolerance,
+            float rotationTolerance)
+        {
+            float[] p = g.GetFloats(prefix + "positions_" + i);
+            float[] q = g.GetFloats(prefix + "local_" + i);
+            for (int j = 0; j < Skeleton.JointCount; j++)
+            {
+                var ep = new Vec3(p[3 * j], p[3 * j + 1], p[3 * j + 2]);
+                var eq = new Quat(q[4 * j], q[4 * j + 1], q[4 * j + 2], q[4 * j + 3]);
+                Assert.That(Vec3.Distance(pose.Position(j), ep), Is.LessThan(positionTolerance),
+                    $"case {i} joint {Skeleton.Name(j)}: {pose.Position(j)} vs {ep}");
+                Assert.That(MathTestUtil.QuatDistance(pose.Local(j), eq), Is.LessThan(rotationTolerance),
+                    $"case {i} joint {Skeleton.Name(j)}: {pose.Local(j)} vs {eq}");
             }
         }
 
