@@ -42,9 +42,15 @@ def clip_indices(data: Dict[str, np.ndarray], split: str, max_clips: Optional[in
     """Clips of ``split``; ``max_clips`` picks that many evenly spaced over the split (the cache is ordered by
     dataset, action and style, so the first N would all be alike)."""
     idx = np.nonzero(np.asarray(data["clip_split"]) == SPLITS[split])[0]
-    if max_clips and max_clips < len(idx):
-        idx = idx[np.unique(np.round(np.linspace(0, len(idx) - 1, max_clips)).astype(int))]
-    return [int(i) for i in idx]
+    return [int(i) for i in spread_evenly(idx, max_clips)]
+
+
+def spread_evenly(idx: np.ndarray, count: Optional[int]) -> np.ndarray:
+    """``count`` entries of ``idx`` evenly spaced over it (all of them when count is None or not smaller)."""
+    idx = np.asarray(idx)
+    if count and count < len(idx):
+        idx = idx[np.unique(np.round(np.linspace(0, len(idx) - 1, count)).astype(int))]
+    return idx
 
 
 def clip_mask(n: int, masking: str, seed: int) -> np.ndarray:

@@ -10,6 +10,7 @@ import numpy as np
 
 from . import body as B
 from . import canonical as C
+from . import devices as D
 from . import rotations as R
 
 X_DIM = 125
@@ -76,7 +77,6 @@ class IkSettings:
 def head_from_hmd(hmd_pos, hmd_rot, offsets) -> np.ndarray:
     """[n,3] head joint implied by the HMD pose (C# ``HeadAnchor.HeadFromHmd``): the HMD sits at the eyes,
     ``devices.EYE_OFFSET`` in the head joint's frame, scaled by the body's height over the nominal height."""
-    from . import devices as D
     scale = B.height(np.asarray(offsets, dtype=np.float64)) / D.NOMINAL_HEIGHT
     pos = np.asarray(hmd_pos, dtype=np.float64).reshape(-1, 3)
     rot = R.normalize(np.asarray(hmd_rot, dtype=np.float64).reshape(-1, 4))
@@ -255,7 +255,7 @@ def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_setti
         delta = np.asarray(head_target, dtype=np.float64).reshape(n, 3) - pos[:, 15]
         delta = np.where(np.all(np.isfinite(delta), axis=-1, keepdims=True), delta, 0.0)
         p0 = p0 + w_head * delta
-        pos, glob = B.fk(offsets, p0, local)
+        pos = pos + (w_head * delta)[:, None, :]  # a root translation moves every joint alike
 
     for limb, (a, b, c) in enumerate(B.LIMBS):
         st = ik_settings.limbs[limb]

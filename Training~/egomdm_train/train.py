@@ -21,6 +21,7 @@ import torch
 
 from .config import REPO_ROOT, TrainConfig, load_config, resolve_path, to_dict
 from .diffusion import T, Schedule, ddim_sample
+from .evaluate import spread_evenly
 from .model import COND_DIM, MASK, X_DIM, EgoMDM, count_parameters, normalisation_stats, parameter_split
 from .masking import apply_mask, mask_sequence, mask_window
 from .rng import Pcg32
@@ -137,27 +138,21 @@ def gather_batch(data: MotionData, wins: np.ndarray, window: int, burn_in: int, 
     for i, (c, s) in enumerate(wins):
         base, L = int(data.clip_start[c]), int(data.clip_len[c])
         f = 1.0 if speeds is None else timewarp.fit_speed(float(speeds[i]), L, min(window, L))
-        if f == 1.0:
-            n = min(window, L - s)
-            rows = slice(base + s, base + s + n)
-            cond = data.cond[rows]
-            x = data.x[rows]
+        clip_cond, clip_x = data.cond[base:base + L], data.x[base:base + L]
+        if f == 1.0:  # plain slices (a window at the clip's end is cut short, as before the augmentation)
+            start, n = s, min(window, L - s)
+            cond, x = clip_cond[s:s + n], clip_x[s:s + n]
         else:
             n = min(window, int(math.floor((L - 1) / f + 1e-9)) + 1)
             start = min(float(s), L - 1 - f * (n - 1))
             pos = timewarp.positions(start, f, n)
-            clip_rows = slice(base, base + L)
-            cond = timewarp.warp_cond(data.cond[clip_rows], pos, f)
-            x = timewarp.sample_rows(data.x[clip_rows], pos)
+            cond, x = timewarp.warp_cond(clip_cond, pos, f), timewarp.sample_rows(clip_x, pos)
         cond_w[i, :n] = apply_mask(cond, window_mask(mask_seeds[i], n))
         x_w[i, :n] = x
         valid[i, :n] = 1.0
-        if burn_in > 0 and f == 1.0 and s >= burn_in:
-            cond_b[i] = data.cond[base + s - burn_in: base + s]
-            has_burn[i] = 1.0
-        elif burn_in > 0 and f != 1.0 and start >= f * burn_in:
-            pos_b = timewarp.positions(start - f * burn_in, f, burn_in)
-            cond_b[i] = timewarp.warp_cond(data.cond[base:base + L], pos_b, f)
+        if burn_in > 0 and start >= f * burn_in:
+            cond_b[i] = (clip_cond[s - burn_in:s] if f == 1.0 else
+                         timewarp.warp_cond(clip_cond, timewarp.positions(start - f * burn_in, f, burn_in), f))
             has_burn[i] = 1.0
     return cond_w, x_w, valid, cond_b, has_burn
 
@@ -215,9 +210,7 @@ def proxy_mpjpe_cm(pred_x: np.ndarray, gt_x: np.ndarray) -> float:
 @torch.no_grad()
 def evaluate_proxy(model: EgoMDM, data: MotionData, split: int, cfg: TrainConfig, masked: bool,
                    device: torch.device) -> Optional[float]:
-    clips = data.clips(split)
-    if len(clips) > cfg.eval_clips:  # evenly spread: the cache is ordered by action and style
-        clips = clips[np.unique(np.round(np.linspace(0, len(clips) - 1, cfg.eval_clips)).astype(int))]
+    clips = spread_evenly(data.clips(split), cfg.eval_clips)  # the cache is ordered by action and style
     if len(clips) == 0:
         return None
     model.eval()

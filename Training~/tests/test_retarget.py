@@ -89,12 +89,18 @@ def test_resample_to_60_fps_and_floor_at_zero():
     np.testing.assert_allclose(p, root[:9:2], atol=1e-12)
 
 
+def _random_motion(rs, frames, spread):
+    """A random-walk motion on the default body, floor at 0."""
+    offsets = body.default_offsets()
+    local = R.from_rotvec(rs.normal(0, spread, (frames, 22, 3)))
+    root = np.cumsum(rs.normal(0, 0.01, (frames, 3)), axis=0) + [0.0, 0.9, 0.0]
+    return retarget.Motion(offsets, local, retarget.level_floor(offsets, local, root), 60.0)
+
+
 def test_augmentation_keeps_directions_and_scales_lengths():
     rs = np.random.default_rng(0)
-    offsets = body.default_offsets()
-    local = R.from_rotvec(rs.normal(0, 0.3, (50, 22, 3)))
-    root = np.cumsum(rs.normal(0, 0.01, (50, 3)), axis=0) + [0.0, 0.9, 0.0]
-    m = retarget.Motion(offsets, local, retarget.level_floor(offsets, local, root), 60.0)
+    m = _random_motion(rs, 50, 0.3)
+    offsets = m.offsets
     heights = []
     for _ in range(20):
         a = augment.apply_body(m, augment.random_body(m.offsets, rs))
@@ -120,10 +126,7 @@ def test_augmentation_keeps_directions_and_scales_lengths():
 
 def test_spine_bend_stoops_the_torso_and_keeps_the_gaze_and_legs():
     rs = np.random.default_rng(4)
-    offsets = body.default_offsets()
-    local = R.from_rotvec(rs.normal(0, 0.1, (30, 22, 3)))
-    root = np.cumsum(rs.normal(0, 0.01, (30, 3)), axis=0) + [0.0, 0.9, 0.0]
-    m = retarget.Motion(offsets, local, retarget.level_floor(offsets, local, root), 60.0)
+    m = _random_motion(rs, 30, 0.1)
     p0, g0 = m.fk()
     fwd = np.array([0.0, 0.0, 1.0])
     for deg in (30.0, -10.0):

@@ -89,8 +89,10 @@ namespace EgoMDM.Core
             Vec3 headDelta = headTarget - pos[(int)Joint.Head];
             if (headWeight > 0f && headDelta.IsFinite)
             {
-                p0 = p0 + headDelta * headWeight;
-                ForwardKinematics.Compute(body, p0, Quat.Identity, local, pos, glob);
+                // A translation of the root moves every joint by the same vector and leaves rotations alone.
+                Vec3 shift = headDelta * headWeight;
+                p0 = p0 + shift;
+                for (int j = 0; j < Skeleton.JointCount; j++) pos[j] = pos[j] + shift;
             }
 
             bool leftOk = leftTracked && leftPosition.IsFinite && leftRotation.IsFinite;
