@@ -37,6 +37,7 @@ class LossConfig:
     wrist_in_ctrl: float = 1.0
     twist: float = 0.5
     velocity: float = 8.0            # frame-to-frame differences of the prediction vs ground truth
+    geometry: float = 0.0            # decoded torso and IK-target points in metres (geometry.py); 0 = off
 
 
 @dataclass
@@ -58,6 +59,8 @@ class TrainConfig:
     mask_seed: int = 12345           # masking generator seed = f(mask_seed, epoch, window)
     speed_min: float = 1.0           # playback-speed augmentation (timewarp.py): each window's speed is
     speed_max: float = 1.0           #   log-uniform in [speed_min, speed_max]; 1, 1 = off
+    ema: float = 0.0                 # decay of a moving average of the weights, which checkpoints export; 0 = off
+    mirror: float = 0.0              # share of training windows mirrored left to right (mirror.py)
     val_styles: List[str] = field(default_factory=list)  # train styles set aside for model selection
     checkpoint_minutes: float = 5.0
     eval_minutes: float = 5.0

@@ -94,7 +94,8 @@ def model_from_checkpoint(ckpt: dict) -> EgoMDM:
     values["model"] = {"input_scaling": legacy, **values.get("model", {})}
     cfg = config_from_dict(values)
     model = EgoMDM(cfg.model)
-    model.load_state_dict(ckpt["model"])
+    # A run with weight averaging (config "ema") ships the average; the raw weights are only for --resume.
+    model.load_state_dict(ckpt["ema"] if ckpt.get("ema") is not None else ckpt["model"])
     model.eval()
     return model
 

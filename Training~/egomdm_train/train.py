@@ -8,6 +8,7 @@ random-val split), config.json, log.jsonl (one line per evaluation).
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import math
 import os
@@ -21,11 +22,13 @@ import torch
 
 from .config import REPO_ROOT, TrainConfig, load_config, resolve_path, to_dict
 from .diffusion import T, Schedule, ddim_sample
+from .body import default_offsets
 from .evaluate import spread_evenly
+from .geometry import geometry_loss
 from .model import COND_DIM, MASK, X_DIM, EgoMDM, count_parameters, normalisation_stats, parameter_split
 from .masking import apply_mask, mask_sequence, mask_window
 from .rng import Pcg32
-from . import timewarp
+from . import mirror, timewarp
 from .sampling import load_checkpoint
 
 SPLIT_TRAIN, SPLIT_HELDOUT, SPLIT_VAL = 0, 1, 2
@@ -41,6 +44,13 @@ class MotionData:
     clip_len: np.ndarray    # [M]
     clip_split: np.ndarray  # [M]
     clip_style: Optional[np.ndarray] = None  # [M] str (caches from dataset.py have it)
+    clip_body: Optional[np.ndarray] = None   # [M, 22, 3] offsets (the geometry loss; default body if absent)
+
+    def bodies(self, clips: np.ndarray) -> np.ndarray:
+        """[len(clips), 22, 3] body offsets of the given clips."""
+        if self.clip_body is None:
+            return np.broadcast_to(default_offsets(), (len(clips), 22, 3)).astype(np.float32)
+        return self.clip_body[np.asarray(clips, dtype=np.int64)].astype(np.float32)
 
     def clips(self, split: int) -> np.ndarray:
         return np.nonzero(self.clip_split == split)[0]
@@ -56,7 +66,8 @@ def load_cache(path: str) -> MotionData:
                           x=np.ascontiguousarray(z["x"], dtype=np.float32),
                           clip_start=z["clip_start"].astype(np.int64), clip_len=z["clip_len"].astype(np.int64),
                           clip_split=z["clip_split"].astype(np.int64),
-                          clip_style=z["clip_style"].astype(str) if "clip_style" in z.files else None)
+                          clip_style=z["clip_style"].astype(str) if "clip_style" in z.files else None,
+                          clip_body=z["clip_body"].astype(np.float32) if "clip_body" in z.files else None)
     if data.cond.shape[1] != COND_DIM or data.x.shape[1] != X_DIM:
         raise ValueError(f"{path}: cond/x widths {data.cond.shape[1]}/{data.x.shape[1]}, expected {COND_DIM}/{X_DIM}")
     return data
@@ -123,11 +134,12 @@ def epoch_windows(data: MotionData, window: int, seed: int, epoch: int) -> np.nd
 
 
 def gather_batch(data: MotionData, wins: np.ndarray, window: int, burn_in: int, mask_seeds: List[int],
-                 speeds: Optional[Sequence[float]] = None):
+                 speeds: Optional[Sequence[float]] = None, mirrors: Optional[Sequence[bool]] = None):
     """Arrays for a batch of windows: burn-in cond, window cond (masked), x, loss mask, burn-in validity.
 
     ``speeds`` (one per window, default 1) plays each window faster or slower (timewarp.py); the window
     keeps its start where the clip allows and moves back where a fast window would run past the clip's end.
+    ``mirrors`` (one per window, default False) mirrors a window left to right (mirror.py) before masking.
     """
     b = len(wins)
     cond_w = np.zeros((b, window, COND_DIM), dtype=np.float32)
@@ -147,12 +159,17 @@ def gather_batch(data: MotionData, wins: np.ndarray, window: int, burn_in: int, 
             start = min(float(s), L - 1 - f * (n - 1))
             pos = timewarp.positions(start, f, n)
             cond, x = timewarp.warp_cond(clip_cond, pos, f), timewarp.sample_rows(clip_x, pos)
+        flip = mirrors is not None and bool(mirrors[i])
+        if flip:
+            cond, x = mirror.mirror_cond(cond), mirror.mirror_x(x)
         cond_w[i, :n] = apply_mask(cond, window_mask(mask_seeds[i], n))
         x_w[i, :n] = x
         valid[i, :n] = 1.0
         if burn_in > 0 and start >= f * burn_in:
             cond_b[i] = (clip_cond[s - burn_in:s] if f == 1.0 else
                          timewarp.warp_cond(clip_cond, timewarp.positions(start - f * burn_in, f, burn_in), f))
+            if flip:
+                cond_b[i] = mirror.mirror_cond(cond_b[i])
             has_burn[i] = 1.0
     return cond_w, x_w, valid, cond_b, has_burn
 
@@ -280,6 +297,21 @@ def build_model(cfg: TrainConfig, data: MotionData) -> EgoMDM:
     return EgoMDM(cfg.model, cm, cs, xm, xs)
 
 
+@torch.no_grad()
+def ema_update(ema: torch.nn.Module, model: torch.nn.Module, decay: float) -> None:
+    """``ema <- decay * ema + (1 - decay) * model`` for every parameter (buffers are copied)."""
+    for pe, p in zip(ema.parameters(), model.parameters()):
+        pe.mul_(decay).add_(p.detach(), alpha=1.0 - decay)
+    for be, b in zip(ema.buffers(), model.buffers()):
+        be.copy_(b)
+
+
+def ema_decay(cfg: TrainConfig, step: int) -> float:
+    """The configured decay, lowered over the first steps ((1 + s) / (10 + s)) so the average does not
+    hold on to the random initial weights."""
+    return min(cfg.ema, (1.0 + step) / (10.0 + step))
+
+
 def lr_at(cfg: TrainConfig, step: int, progress: float) -> float:
     if step < cfg.warmup_steps:
         return cfg.lr * (step + 1) / cfg.warmup_steps
@@ -317,6 +349,12 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
         if not quiet:
             print(f"resumed {last_path}: step {step}, epoch {epoch}, {elapsed_before / 60:.1f} min done", flush=True)
     model.to(dev)
+    ema = None
+    if cfg.ema > 0:
+        ema = copy.deepcopy(model)
+        if resume and os.path.isfile(last_path) and ck.get("ema") is not None:
+            ema.load_state_dict(ck["ema"])
+        ema.to(dev)
     for s in opt.state.values():
         for k, v in s.items():
             if torch.is_tensor(v):
@@ -353,6 +391,7 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
 
     def state() -> Dict:
         return {"config": to_dict(cfg), "model": {k: v.detach().cpu() for k, v in model.state_dict().items()},
+                "ema": None if ema is None else {k: v.detach().cpu() for k, v in ema.state_dict().items()},
                 "optimizer": opt.state_dict(), "step": step, "epoch": epoch, "cursor": cursor,
                 "elapsed_s": elapsed(), "best": best, "torch_rng": torch.get_rng_state(),
                 "format": "egomdm-train-checkpoint", "version": 1}
@@ -360,13 +399,14 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
     def run_eval() -> Dict:
         nonlocal best
         t0 = time.time()
+        judged = model if ema is None else ema  # what best.pt and the export will hold
         rec = {"step": step, "epoch": epoch, "elapsed_min": round(elapsed() / 60, 2),
                "loss": loss_ema, "loss_vel": vel_ema,
-               "val_cm": evaluate_proxy(model, data, SPLIT_VAL, cfg, False, dev),
-               "heldout_cm": evaluate_proxy(model, data, SPLIT_HELDOUT, cfg, False, dev),
-               "heldout_masked_cm": evaluate_proxy(model, data, SPLIT_HELDOUT, cfg, True, dev)}
+               "val_cm": evaluate_proxy(judged, data, SPLIT_VAL, cfg, False, dev),
+               "heldout_cm": evaluate_proxy(judged, data, SPLIT_HELDOUT, cfg, False, dev),
+               "heldout_masked_cm": evaluate_proxy(judged, data, SPLIT_HELDOUT, cfg, True, dev)}
         if cfg.val_styles:
-            rec["style_val_cm"] = evaluate_proxy(model, data, SPLIT_STYLE_VAL, cfg, False, dev)
+            rec["style_val_cm"] = evaluate_proxy(judged, data, SPLIT_STYLE_VAL, cfg, False, dev)
         model.train()
         # best.pt: an unseen training style when the config sets one aside, else the random-val split
         score = next((rec[k] for k in ("style_val_cm", "val_cm", "heldout_cm") if rec.get(k) is not None), None)
@@ -402,7 +442,11 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
         if (cfg.speed_min, cfg.speed_max) != (1.0, 1.0):
             speeds = [timewarp.draw_speed(np.random.default_rng([sd, 0x5BEED]), cfg.speed_min, cfg.speed_max)
                       for sd in seeds]
-        cond_w, x_w, valid, cond_b, has_burn = gather_batch(data, batch, cfg.window, cfg.burn_in, seeds, speeds)
+        mirrors = None
+        if cfg.mirror > 0:
+            mirrors = [np.random.default_rng([sd, 0x312303]).random() < cfg.mirror for sd in seeds]
+        cond_w, x_w, valid, cond_b, has_burn = gather_batch(data, batch, cfg.window, cfg.burn_in, seeds, speeds,
+                                                            mirrors)
         cond_w, x_w = torch.from_numpy(cond_w).to(dev), torch.from_numpy(x_w).to(dev)
         valid, has_burn = torch.from_numpy(valid).to(dev), torch.from_numpy(has_burn).to(dev)
         h0 = None
@@ -428,6 +472,13 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
             x_t = schedule.q_sample(x0n, t, torch.randn_like(x0n))
             pred = model.denoise(x_t, t.to(torch.float32).unsqueeze(-1), ctx)
         loss, main, vel = weighted_loss(pred, x0n, valid, w, cfg.loss.velocity)
+        if cfg.loss.geometry > 0:
+            body = data.bodies(batch[:, 0])
+            if mirrors is not None:
+                body = np.where(np.asarray(mirrors)[:, None, None], mirror.mirror_offsets(body), body)
+            body = torch.from_numpy(np.ascontiguousarray(body, dtype=np.float32)).to(dev)
+            geo, _, _ = geometry_loss(model.denormalise_x(pred), x_w, body, valid, cfg.loss.velocity)
+            loss = loss + cfg.loss.geometry * geo
         lr = lr_at(cfg, step, lr_progress())
         for g in opt.param_groups:
             g["lr"] = lr
@@ -436,6 +487,8 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
         if cfg.grad_clip > 0:
             torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
         opt.step()
+        if ema is not None:
+            ema_update(ema, model, ema_decay(cfg, step))
         step += 1
         frames_done += int(valid.sum().item())
         lv = float(loss.item())

@@ -106,3 +106,62 @@ def test_load_cache_reads_the_dataset_layout(tmp_path):
     back = load_cache(str(path))
     np.testing.assert_array_equal(back.cond, d.cond)
     np.testing.assert_array_equal(back.clip_len, d.clip_len)
+
+
+def test_a_mirrored_window_is_the_mirror_of_the_plain_one_masked_alike():
+    from egomdm_train import mirror
+    from egomdm_train.masking import apply_mask
+    from egomdm_train.train import window_mask
+    data = synthetic_data(clips=6, seed=4, min_len=200, max_len=220)
+    wins = np.array([[0, 30], [1, 60], [2, 80]])
+    seeds = [11, 12, 13]
+    plain = gather_batch(data, wins, 50, 20, seeds)
+    flipped = gather_batch(data, wins, 50, 20, seeds, mirrors=[True, False, True])
+    for i, (c, s) in enumerate(wins):
+        base = int(data.clip_start[c]) + s
+        raw = data.cond[base:base + 50]
+        want = plain[0][i] if i == 1 else apply_mask(mirror.mirror_cond(raw), window_mask(seeds[i], 50))
+        np.testing.assert_allclose(flipped[0][i], want, atol=1e-6)   # the mask is drawn after the mirror
+        want_x = plain[1][i] if i == 1 else mirror.mirror_x(plain[1][i])
+        np.testing.assert_allclose(flipped[1][i], want_x, atol=1e-6)
+        want_b = plain[3][i] if i == 1 else mirror.mirror_cond(data.cond[base - 20:base])
+        np.testing.assert_allclose(flipped[3][i], want_b, atol=1e-6)  # burn-in mirrored, never masked
+
+
+def test_training_with_geometry_and_mirror_runs_and_lowers_the_loss(tmp_path):
+    data = synthetic_data(seed=2)
+    cfg = _cfg(mirror=0.5, loss={"geometry": 1.0})
+    before = _fixed_batch_loss(build_model(cfg, data), data, cfg)
+    train(cfg, data, str(tmp_path), max_steps=40, quiet=True)
+    after = _fixed_batch_loss(load_model(str(tmp_path / "last.pt")), data, cfg)
+    assert after < before
+
+
+def test_ema_update_is_the_closed_form_average():
+    from egomdm_train.train import ema_update
+    model, ema = torch.nn.Linear(2, 1), torch.nn.Linear(2, 1)
+    with torch.no_grad():
+        ema.weight.fill_(1.0)
+        ema.bias.fill_(0.0)
+        model.weight.fill_(3.0)
+        model.bias.fill_(-2.0)
+    ema_update(ema, model, 0.75)
+    ema_update(ema, model, 0.75)
+    # two steps towards a constant target: e = t + (e0 - t) * d^2
+    np.testing.assert_allclose(ema.weight.detach().numpy(), 3.0 + (1.0 - 3.0) * 0.5625, rtol=1e-6)
+    np.testing.assert_allclose(ema.bias.detach().numpy(), -2.0 + 2.0 * 0.5625, rtol=1e-6)
+
+
+def test_a_run_with_weight_averaging_exports_the_average_and_resumes(tmp_path):
+    from egomdm_train.sampling import load_checkpoint
+    data = synthetic_data(seed=3)
+    cfg = _cfg(ema=0.9)
+    train(cfg, data, str(tmp_path), max_steps=12, quiet=True)
+    ck = load_checkpoint(str(tmp_path / "last.pt"))
+    assert ck["ema"] is not None
+    loaded = load_model(str(tmp_path / "last.pt")).state_dict()
+    key = next(k for k in ck["model"] if k.endswith("weight") and ck["model"][k].dim() == 2)
+    assert torch.equal(loaded[key], ck["ema"][key]) and not torch.equal(ck["ema"][key], ck["model"][key])
+    train(cfg, data, str(tmp_path), max_steps=14, resume=True, quiet=True)
+    ck2 = load_checkpoint(str(tmp_path / "last.pt"))
+    assert ck2["step"] == 14 and not torch.equal(ck2["ema"][key], ck["ema"][key])
