@@ -23,6 +23,7 @@ import torch
 
 from . import body as B
 from . import sample as S
+from .loss import masked_mean_with_velocity
 
 TORSO_POINTS = (0, 1, 2, 3, 6, 9, 12, 13, 14, 16, 17)
 ARM_TARGETS = (18, 19)
@@ -89,13 +90,4 @@ def geometry_loss(pred_x: torch.Tensor, target_x: torch.Tensor, offsets: torch.T
     times the same of their frame-to-frame steps. Returns (total, main, velocity)."""
     p = decoded_points(pred_x, offsets) / SCALE_M
     g = decoded_points(target_x, offsets) / SCALE_M
-    per_frame = ((p - g) ** 2).sum(-1).mean(-1)
-    n = valid.sum().clamp_min(1.0)
-    main = (per_frame * valid).sum() / n
-    if w_vel > 0 and p.shape[1] > 1:
-        dv = (p[:, 1:] - p[:, :-1]) - (g[:, 1:] - g[:, :-1])
-        v2 = valid[:, 1:] * valid[:, :-1]
-        vel = ((dv ** 2).sum(-1).mean(-1) * v2).sum() / v2.sum().clamp_min(1.0)
-    else:
-        vel = torch.zeros((), dtype=pred_x.dtype, device=pred_x.device)
-    return main + w_vel * vel, main, vel
+    return masked_mean_with_velocity(p, g, valid, lambda d2: d2.sum(-1).mean(-1), w_vel)

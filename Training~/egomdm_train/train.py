@@ -25,6 +25,7 @@ from .diffusion import T, Schedule, ddim_sample
 from .body import default_offsets
 from .evaluate import spread_evenly
 from .geometry import geometry_loss
+from .loss import masked_mean_with_velocity
 from .model import COND_DIM, MASK, X_DIM, EgoMDM, count_parameters, normalisation_stats, parameter_split
 from .masking import apply_mask, mask_sequence, mask_window
 from .rng import Pcg32
@@ -201,16 +202,7 @@ def block_weights(cfg: TrainConfig) -> torch.Tensor:
 def weighted_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor, w: torch.Tensor,
                   w_vel: float) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     wsum = w.sum()
-    per_frame = ((pred - target) ** 2 * w).sum(-1) / wsum
-    n = valid.sum().clamp_min(1.0)
-    main = (per_frame * valid).sum() / n
-    if w_vel > 0 and pred.shape[1] > 1:
-        dv = (pred[:, 1:] - pred[:, :-1]) - (target[:, 1:] - target[:, :-1])
-        v2 = valid[:, 1:] * valid[:, :-1]
-        vel = (((dv ** 2) * w).sum(-1) / wsum * v2).sum() / v2.sum().clamp_min(1.0)
-    else:
-        vel = torch.zeros((), device=pred.device)
-    return main + w_vel * vel, main, vel
+    return masked_mean_with_velocity(pred, target, valid, lambda d2: (d2 * w).sum(-1) / wsum, w_vel)
 
 
 # ---- evaluation --------------------------------------------------------------------------------------
