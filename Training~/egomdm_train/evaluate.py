@@ -2,12 +2,14 @@
 and the analytical IK, and reports the seed's metrics (metrics.py) as a Markdown table.
 
     python3 -m egomdm_train.evaluate --model DIR --data Training~/cache/dataset-v2.npz --split heldout \
-        --steps 2 5 10 50 100 --masking none|seed [--baseline DIR] [--max-clips N] [--json out.json]
+        --steps 2 5 10 50 100 --masking none|seed [--baseline DIR] [--max-clips N] [--by-style] [--json out.json]
 
 ``--masking seed`` masks the controllers' positions with the contract's synthetic generator (one Pcg32 per
 clip, seeded ``--seed + clip index``, windows of 120) and also reports the hand error inside masked segments.
 Diffusion noise uses the same per-clip seed. A regression model gives one row whatever ``--steps`` says.
 The first row, ``ground-truth``, scores the ground truth against itself: the data's own Jitter, Skate and Ground.
+``--by-style`` adds MPJPE and LPE per motion style, and the same with each clip's constant error (in the
+heading frame) removed: the share of the error a per-user constant correction could at most recover.
 """
 from __future__ import annotations
 
@@ -29,7 +31,9 @@ COLUMNS = ("MPJPE", "UPE", "LPE", "HPE", "RPE", "MPJVE", "Jitter", "Skate", "Gro
 PredictFn = Callable[[object, np.ndarray, int, int], np.ndarray]
 
 
-EVAL_KEYS = ("cond", "joints", "devices", "clip_start", "clip_len", "clip_split", "clip_body", "clip_name")
+EVAL_KEYS = ("cond", "joints", "devices", "clip_start", "clip_len", "clip_split", "clip_body", "clip_name",
+             "clip_style")
+STYLE_COLUMNS = ("frames", "MPJPE", "LPE", "MPJPE_offset_free", "LPE_offset_free")
 
 
 def load_eval_arrays(path: str) -> Dict[str, np.ndarray]:
@@ -70,8 +74,12 @@ def _is_regression(model) -> bool:
 def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], steps: Sequence[int], masking: str,
                    seed: int = 12345, predict: Optional[PredictFn] = None, diversity_samples: int = 0,
                    ik_settings: Optional[S.IkSettings] = None, log=None,
-                   noise_refresh: float = 0.0) -> Dict[int, Dict[str, float]]:
-    """{K: metrics} over ``clips``; K = 0 for a regression model (one call, no steps)."""
+                   noise_refresh: float = 0.0, styles: Optional[dict] = None) -> Dict[int, Dict[str, float]]:
+    """{K: metrics} over ``clips``; K = 0 for a regression model (one call, no steps).
+
+    ``styles``, when a dict, receives {K: {style: {frames, MPJPE, LPE, MPJPE_offset_free, LPE_offset_free}}}
+    with an ``all`` entry: the error per motion style, and what is left of it once each clip's constant error
+    (heading frame, ``metrics.clip_offset_free_terms``) is removed."""
     if predict is None:
         from functools import partial
         from .sampling import predict_sequence
@@ -79,6 +87,8 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
     from .masking import apply_mask
     steps = [0] if _is_regression(model) else [int(k) for k in steps]
     acc = {k: M.MetricAccumulator() for k in steps}
+    style_sums = {k: {} for k in steps}
+    style_names = data.get("clip_style")
     t0 = time.time()
     frames = 0
     for ci, c in enumerate(clips):
@@ -94,6 +104,9 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
             x0 = predict(model, cond_m, k if k > 0 else None, clip_seed)
             pred = S.decode(x0, dev, mask, body, ik_settings)["positions"]
             acc[k].add(pred, gt, mask if masking != "none" else None)
+            if styles is not None:
+                style = str(style_names[c]) if style_names is not None else "-"
+                _add_style_terms(style_sums[k], (style, "all"), pred, gt, dev)
             if diversity_samples > 1 and k > 0:
                 samples = [pred] + [S.decode(predict(model, cond_m, k, clip_seed + 7919 * (i + 1)), dev, mask, body,
                                              ik_settings)["positions"] for i in range(diversity_samples - 1)]
@@ -103,7 +116,32 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
             el = time.time() - t0
             eta = el / (ci + 1) * (len(clips) - ci - 1)
             log(f"[evaluate] clip {ci + 1}/{len(clips)} frames {frames} elapsed {el:.0f}s eta {eta:.0f}s")
+    if styles is not None:
+        for k, per in style_sums.items():
+            styles[k] = {st: {"frames": frames_of, **{name: total / count if count else float("nan")
+                                                      for name, (total, count) in terms.items()}}
+                         for st, (frames_of, terms) in per.items()}
     return {k: a.result() for k, a in acc.items()}
+
+
+def _add_style_terms(sums: dict, keys, pred, gt, dev) -> None:
+    """Adds one clip's frames and its plain and clip-offset-free MPJPE/LPE terms under each of ``keys``:
+    sums[key] = [frames, {name: [cm sum, count]}]."""
+    from . import canonical as C
+    from . import rotations as R
+    _, _, heading = C.frame_from_hmd(dev[:, 0, :3], R.normalize(dev[:, 0, 3:]))
+    ok = np.all(np.isfinite(pred), axis=(1, 2)) & np.all(np.isfinite(gt), axis=(1, 2))
+    pred, gt, heading = pred[ok], gt[ok], heading[ok]
+    all_j, low = list(M.GROUPS["MPJPE"]), list(M.GROUPS["LPE"])
+    terms = {"MPJPE": M._pe_terms(pred, gt, all_j), "LPE": M._pe_terms(pred, gt, low),
+             "MPJPE_offset_free": M.clip_offset_free_terms(pred, gt, heading, all_j),
+             "LPE_offset_free": M.clip_offset_free_terms(pred, gt, heading, low)}
+    for key in keys:
+        entry = sums.setdefault(key, [0, {name: [0.0, 0] for name in terms}])
+        entry[0] += int(ok.sum())
+        for name, (total, count) in terms.items():
+            entry[1][name][0] += float(total)
+            entry[1][name][1] += int(count)
 
 
 def _fmt(v) -> str:
@@ -123,8 +161,10 @@ def markdown_table(rows: Sequence[dict], masking: str) -> str:
 
 def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps: Sequence[int], masking: str,
         max_clips: Optional[int] = None, seed: int = 12345, predict: Optional[PredictFn] = None,
-        diversity_samples: int = 0, log=None, reference: bool = True, noise_refresh: float = 0.0) -> dict:
-    """models: [(label, model)]. Returns the JSON-able report (rows, table, split, clips, frames)."""
+        diversity_samples: int = 0, log=None, reference: bool = True, noise_refresh: float = 0.0,
+        by_style: bool = False) -> dict:
+    """models: [(label, model)]. Returns the JSON-able report (rows, table, split, clips, frames; with
+    ``by_style`` also style_rows and style_table)."""
     clips = clip_indices(data, split, max_clips)
     if not clips:
         raise ValueError(f"split {split!r} has no clips in this cache")
@@ -138,15 +178,35 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
             gt = np.asarray(data["joints"][s:s + n], dtype=np.float64)
             ref.add(gt, gt)
         rows.append({"model": "ground-truth", "steps": -1, "metrics": {c: float(v) for c, v in ref.result().items()}})
+    style_rows = []
     for label, model in models:
+        styles = {} if by_style else None
         res = evaluate_model(model, data, clips, steps, masking, seed, predict, diversity_samples, log=log,
-                             noise_refresh=noise_refresh)
+                             noise_refresh=noise_refresh, styles=styles)
         for k, m in res.items():
             rows.append({"model": label, "steps": k, "metrics": {c: float(v) for c, v in m.items()}})
+        for k, per in (styles or {}).items():
+            for st in sorted(per, key=lambda name: (name == "all", name)):
+                style_rows.append({"model": label, "steps": k, "style": st,
+                                   "metrics": {c: float(v) for c, v in per[st].items()}})
     frames = int(sum(int(data["clip_len"][c]) for c in clips))
-    return {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
-            "noise_refresh": noise_refresh,
-            "rows": rows, "table": markdown_table(rows, masking)}
+    report = {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
+              "noise_refresh": noise_refresh, "rows": rows, "table": markdown_table(rows, masking)}
+    if by_style:
+        report["style_rows"] = style_rows
+        report["style_table"] = style_table(style_rows)
+    return report
+
+
+def style_table(rows: Sequence[dict]) -> str:
+    lines = ["| Model | K | style | frames | MPJPE | LPE | MPJPE, clip offset removed | LPE, clip offset removed |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        k = {0: "reg"}.get(r["steps"], str(r["steps"]))
+        m = r["metrics"]
+        lines.append(f"| {r['model']} | {k} | {r['style']} | {int(m['frames'])} | " +
+                     " | ".join(_fmt(m[c]) for c in STYLE_COLUMNS[1:]) + " |")
+    return "\n".join(lines)
 
 
 def main(argv=None) -> int:
@@ -163,6 +223,8 @@ def main(argv=None) -> int:
     ap.add_argument("--diversity", type=int, default=0, help="samples per input for Diversity (seed: 16); 0 = off")
     ap.add_argument("--noise-refresh", type=float, default=0.0,
                     help="share of the DDIM noise redrawn per frame: 0 one coherent draw (default), 1 independent")
+    ap.add_argument("--by-style", action="store_true",
+                    help="also a table per motion style, with the error left once each clip's constant offset is removed")
     ap.add_argument("--json", default=None)
     a = ap.parse_args(argv)
 
@@ -178,10 +240,13 @@ def main(argv=None) -> int:
         if hasattr(m, "eval"):
             m.eval()
     report = run(models, data, a.split, a.steps, a.masking, a.max_clips, a.seed, diversity_samples=a.diversity,
-                 log=lambda s: print(s, file=sys.stderr, flush=True), noise_refresh=a.noise_refresh)
+                 log=lambda s: print(s, file=sys.stderr, flush=True), noise_refresh=a.noise_refresh,
+                 by_style=a.by_style)
     print(f"split {report['split']}, masking {report['masking']}, {report['clips']} clips, "
           f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min)\n")
     print(report["table"])
+    if a.by_style:
+        print("\n" + report["style_table"])
     if a.json:
         with open(a.json, "w", encoding="utf-8") as f:
             json.dump(report, f, indent=1)

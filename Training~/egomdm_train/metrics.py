@@ -24,6 +24,7 @@ from typing import Dict, Optional
 import numpy as np
 
 from . import body as B
+from . import rotations as R
 
 FPS = 60.0
 CONTACT_THRESHOLD_M = 0.01
@@ -83,6 +84,21 @@ def _masked_hand_terms(pred, gt, masks):
             s += d.sum() * CM
             c += d.size
     return s, c
+
+
+def clip_offset_free_terms(pred, gt, heading, joints=tuple(range(22))):
+    """Position-error terms (cm sum, count) after removing the clip's mean error per joint in the heading frame
+    (``heading`` [n,4]: each frame's yaw rotation, ``canonical.frame_from_hmd``). A diagnostic, not a seed
+    metric: what a per-user constant correction (a posture or stance the devices do not show) could at most
+    recover is the gap between this and the plain PE."""
+    pred = np.asarray(pred, dtype=np.float64)[:, list(joints)]
+    gt = np.asarray(gt, dtype=np.float64)[:, list(joints)]
+    if len(pred) == 0:
+        return 0.0, 0
+    inv = R.conj(np.asarray(heading, dtype=np.float64))[:, None, :]
+    e = R.rotate(inv, pred - gt)
+    d = np.linalg.norm(e - e.mean(axis=0, keepdims=True), axis=-1)
+    return d.sum() * CM, d.size
 
 
 def diversity(samples) -> float:

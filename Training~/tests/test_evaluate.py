@@ -124,3 +124,29 @@ def test_max_clips_spreads_over_the_split():
     assert E.clip_indices(d, "heldout", 3) == [0, 13, 22]
     assert E.clip_indices(d, "train") == [10, 11, 12]
     assert len(E.clip_indices(d, "heldout", 50)) == 20
+
+
+def test_by_style_splits_the_error_and_removes_each_clips_offset(data):
+    d = dict(data)
+    d["clip_style"] = np.array(["slow", "train-style", "fast"])
+    model = OracleModel(d)
+
+    def shifted(m, cond, steps, seed):
+        # 3 cm on the canonical pelvis position of one clip: the head anchor keeps the torso on the HMD, so
+        # the legs' targets carry the offset, nearly the same in the heading frame on every frame (the IK
+        # varies it a little with the pose).
+        x = oracle_predict(m, cond, steps, seed)
+        if len(x) == 40:
+            x[:, S.PELVIS_POS.start] += 0.03
+        return x
+    rep = E.run([("o", model)], d, "heldout", [5], "none", predict=shifted, by_style=True)
+    rows = {r["style"]: r["metrics"] for r in rep["style_rows"]}
+    assert sorted(rows) == ["all", "fast", "slow"]
+    assert (rows["slow"]["frames"], rows["fast"]["frames"], rows["all"]["frames"]) == (50, 40, 90)
+    assert rows["slow"]["MPJPE"] < 1e-3
+    assert rows["fast"]["LPE"] > 1.5 and rows["fast"]["LPE_offset_free"] < 0.25 * rows["fast"]["LPE"]
+    assert rows["fast"]["MPJPE_offset_free"] < 0.25 * rows["fast"]["MPJPE"]
+    main = rep["rows"][1]["metrics"]
+    assert rows["all"]["MPJPE"] == pytest.approx(main["MPJPE"]) and rows["all"]["LPE"] == pytest.approx(main["LPE"])
+    assert "| o | 5 | fast | 40 |" in rep["style_table"]
+    assert "style_rows" not in E.run([("o", model)], d, "heldout", [5], "none", predict=oracle_predict)

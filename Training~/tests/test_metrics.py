@@ -88,3 +88,27 @@ def test_non_finite_frames_are_skipped_and_restart_derivatives():
     # runs 0..2 and 4..6 each give 2 velocity steps of 60 cm/s; the NaN frame contributes nothing
     assert r["MPJVE"] == pytest.approx(60.0)
     assert r["MPJPE"] == pytest.approx(np.mean([0, 1, 2, 4, 5, 6]))
+
+
+def test_clip_offset_free_error_removes_a_constant_offset_in_the_heading_frame_only():
+    from egomdm_train import rotations as R
+    rng = np.random.default_rng(2)
+    n = 30
+    gt = rng.normal(size=(n, 22, 3))
+    heading = R.yaw(np.linspace(0.0, 3.0, n))           # the user turns half a circle
+    offset = np.array([0.0, 0.0, 0.04])                 # 4 cm "forward" of the user, every frame
+    pred = gt + R.rotate(heading[:, None, :], np.broadcast_to(offset, (n, 22, 3)))
+    s, c = M.clip_offset_free_terms(pred, gt, heading)
+    assert c == n * 22 and s / c == pytest.approx(0.0, abs=1e-9)
+    assert M.compute(pred, gt)["MPJPE"] == pytest.approx(4.0)
+    # The same offset fixed in the world is not constant in the heading frame: most of it stays.
+    world = gt + offset
+    s, c = M.clip_offset_free_terms(world, gt, heading)
+    assert 1.5 < s / c < 4.0
+    # Zero-mean error: only its mean over the clip goes, so it stays about as large (closed form: the
+    # mean of |e - mean e| for alternating +-d is d exactly).
+    alt = gt.copy()
+    alt[0::2, :, 0] += 0.02
+    alt[1::2, :, 0] -= 0.02
+    s, c = M.clip_offset_free_terms(alt, gt, R.yaw(np.zeros(n)), joints=(3, 7))
+    assert c == 2 * n and s / c == pytest.approx(2.0)
