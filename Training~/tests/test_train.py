@@ -165,3 +165,18 @@ def test_a_run_with_weight_averaging_exports_the_average_and_resumes(tmp_path):
     train(cfg, data, str(tmp_path), max_steps=14, resume=True, quiet=True)
     ck2 = load_checkpoint(str(tmp_path / "last.pt"))
     assert ck2["step"] == 14 and not torch.equal(ck2["ema"][key], ck["ema"][key])
+
+
+def test_the_baseline_config_is_the_default_recipe_without_diffusion():
+    # The regression baseline is the bar the diffusion model must clear: it must differ in the mode only (and
+    # in how its length is given: a step count equal to what the default run makes in its time budget).
+    from egomdm_train.config import load_config, to_dict
+    d = to_dict(load_config(resolve_path("Training~/configs/default.json")))
+    r = to_dict(load_config(resolve_path("Training~/configs/regression.json")))
+    assert d["model"]["mode"] == "diffusion" and r["model"]["mode"] == "regression"
+    assert r["total_steps"] < d["total_steps"]
+    for c in (d, r):
+        for key in ("name", "total_steps"):
+            del c[key]
+        del c["model"]["mode"]
+    assert d == r
