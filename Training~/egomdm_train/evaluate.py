@@ -22,7 +22,9 @@ from typing import Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
+from . import canonical as C
 from . import metrics as M
+from . import rotations as R
 from . import sample as S
 
 SPLITS = {"train": 0, "heldout": 1, "random-val": 2}
@@ -127,13 +129,11 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
 def _add_style_terms(sums: dict, keys, pred, gt, dev) -> None:
     """Adds one clip's frames and its plain and clip-offset-free MPJPE/LPE terms under each of ``keys``:
     sums[key] = [frames, {name: [cm sum, count]}]."""
-    from . import canonical as C
-    from . import rotations as R
     _, _, heading = C.frame_from_hmd(dev[:, 0, :3], R.normalize(dev[:, 0, 3:]))
     ok = np.all(np.isfinite(pred), axis=(1, 2)) & np.all(np.isfinite(gt), axis=(1, 2))
     pred, gt, heading = pred[ok], gt[ok], heading[ok]
     all_j, low = list(M.GROUPS["MPJPE"]), list(M.GROUPS["LPE"])
-    terms = {"MPJPE": M._pe_terms(pred, gt, all_j), "LPE": M._pe_terms(pred, gt, low),
+    terms = {"MPJPE": M.position_error_terms(pred, gt, all_j), "LPE": M.position_error_terms(pred, gt, low),
              "MPJPE_offset_free": M.clip_offset_free_terms(pred, gt, heading, all_j),
              "LPE_offset_free": M.clip_offset_free_terms(pred, gt, heading, low)}
     for key in keys:

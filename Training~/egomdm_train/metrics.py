@@ -36,7 +36,8 @@ ORDER = ("MPJPE", "UPE", "LPE", "HPE", "RPE", "MPJVE", "Jitter", "Skate", "Groun
          "HPE_masked", "Diversity")
 
 
-def _pe_terms(pred, gt, joints):
+def position_error_terms(pred, gt, joints):
+    """(cm sum, count) of ``|p - g|`` over ``joints`` and frames: the terms of a PE metric."""
     d = np.linalg.norm(pred[:, joints] - gt[:, joints], axis=-1)
     return d.sum() * CM, d.size
 
@@ -137,7 +138,7 @@ class MetricAccumulator:
                 self.add(pred[s:e], gt[s:e], None if masks is None else np.asarray(masks)[s:e])
             return
         for k, joints in GROUPS.items():
-            self._put(k, *_pe_terms(pred, gt, list(joints)))
+            self._put(k, *position_error_terms(pred, gt, list(joints)))
         self._put("MPJVE", *_mpjve_terms(pred, gt))
         self._put("Jitter", *_jitter_terms(pred))
         self._put("Skate", *_skate_terms(pred, gt))
