@@ -4,27 +4,35 @@ using NUnit.Framework;
 namespace EgoMDM.Tests
 {
     /// <summary>
-    /// Measures managed allocation of a per-frame call. The runtime's per-thread counter can move by one minimum-size
-    /// object (24 bytes) when a garbage collection triggered by another thread re-seats this thread's allocation
-    /// context, so the body runs in several rounds: a per-call allocation shows in every round as at least
-    /// calls × 24 bytes, while that artefact shows in one round at most.
+    /// Measures managed allocation of a per-frame call. The runtime's per-thread counter can move when something
+    /// other than the call allocates on this thread once: a garbage collection triggered by another thread
+    /// re-seating this thread's allocation context (24 bytes), or the runtime's own one-off work such as tiered
+    /// compilation promoting the method (a few KB, seen once in CI). So the body runs in several rounds and a round
+    /// is only counted as allocating or not: an allocation per call shows in every round, one every few thousand
+    /// calls in several, while such an artefact shows in one round at most.
     /// </summary>
     static class AllocationMeter
     {
+        const int Rounds = 8;
+
         public static void AssertNoAllocation(int callsPerRound, Action<int> call, string what)
         {
             for (int i = 0; i < 100; i++) call(i);
-            long best = long.MaxValue, worst = 0;
-            for (int round = 0; round < 4; round++)
+            long best = long.MaxValue;
+            int allocatingRounds = 0;
+            string perRound = "";
+            for (int round = 0; round < Rounds; round++)
             {
                 long before = GC.GetAllocatedBytesForCurrentThread();
                 for (int i = 0; i < callsPerRound; i++) call(i);
                 long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
                 best = Math.Min(best, bytes);
-                worst = Math.Max(worst, bytes);
+                if (bytes > 0) allocatingRounds++;
+                perRound += (round == 0 ? "" : ", ") + bytes;
             }
             Assert.That(best, Is.EqualTo(0), what + ": bytes allocated in the best round of " + callsPerRound + " calls");
-            Assert.That(worst, Is.LessThan(callsPerRound), what + ": bytes allocated in the worst round");
+            Assert.That(allocatingRounds, Is.LessThanOrEqualTo(1),
+                what + ": rounds of " + callsPerRound + " calls that allocated (bytes per round: " + perRound + ")");
         }
     }
 }
