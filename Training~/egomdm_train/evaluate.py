@@ -89,7 +89,7 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
     from .masking import apply_mask
     steps = [0] if _is_regression(model) else [int(k) for k in steps]
     acc = {k: M.MetricAccumulator() for k in steps}
-    style_sums = {k: {} for k in steps}
+    style_sums = {k: {} for k in steps} if styles is not None else None
     style_names = data.get("clip_style")
     t0 = time.time()
     frames = 0
@@ -102,13 +102,15 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
         clip_seed = seed + c
         mask = clip_mask(n, masking, clip_seed)
         cond_m = apply_mask(cond, mask)
+        if styles is not None:
+            style = str(style_names[c]) if style_names is not None else "-"
+            _, _, heading = C.frame_from_hmd(dev[:, 0, :3], R.normalize(dev[:, 0, 3:]))  # the same for every K
         for k in steps:
             x0 = predict(model, cond_m, k if k > 0 else None, clip_seed)
             pred = S.decode(x0, dev, mask, body, ik_settings)["positions"]
             acc[k].add(pred, gt, mask if masking != "none" else None)
             if styles is not None:
-                style = str(style_names[c]) if style_names is not None else "-"
-                _add_style_terms(style_sums[k], (style, "all"), pred, gt, dev)
+                _add_style_terms(style_sums[k], (style, "all"), pred, gt, heading)
             if diversity_samples > 1 and k > 0:
                 samples = [pred] + [S.decode(predict(model, cond_m, k, clip_seed + 7919 * (i + 1)), dev, mask, body,
                                              ik_settings)["positions"] for i in range(diversity_samples - 1)]
@@ -126,10 +128,9 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
     return {k: a.result() for k, a in acc.items()}
 
 
-def _add_style_terms(sums: dict, keys, pred, gt, dev) -> None:
+def _add_style_terms(sums: dict, keys, pred, gt, heading) -> None:
     """Adds one clip's frames and its plain and clip-offset-free MPJPE/LPE terms under each of ``keys``:
-    sums[key] = [frames, {name: [cm sum, count]}]."""
-    _, _, heading = C.frame_from_hmd(dev[:, 0, :3], R.normalize(dev[:, 0, 3:]))
+    sums[key] = [frames, {name: [cm sum, count]}]; ``heading`` [n,4] is each frame's yaw rotation."""
     ok = np.all(np.isfinite(pred), axis=(1, 2)) & np.all(np.isfinite(gt), axis=(1, 2))
     pred, gt, heading = pred[ok], gt[ok], heading[ok]
     all_j, low = list(M.GROUPS["MPJPE"]), list(M.GROUPS["LPE"])

@@ -1,4 +1,5 @@
 using System;
+using System.Linq;
 using NUnit.Framework;
 
 namespace EgoMDM.Tests
@@ -18,21 +19,17 @@ namespace EgoMDM.Tests
         public static void AssertNoAllocation(int callsPerRound, Action<int> call, string what)
         {
             for (int i = 0; i < 100; i++) call(i);
-            long best = long.MaxValue;
-            int allocatingRounds = 0;
-            string perRound = "";
+            var bytes = new long[Rounds];
             for (int round = 0; round < Rounds; round++)
             {
                 long before = GC.GetAllocatedBytesForCurrentThread();
                 for (int i = 0; i < callsPerRound; i++) call(i);
-                long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
-                best = Math.Min(best, bytes);
-                if (bytes > 0) allocatingRounds++;
-                perRound += (round == 0 ? "" : ", ") + bytes;
+                bytes[round] = GC.GetAllocatedBytesForCurrentThread() - before;
             }
-            Assert.That(best, Is.EqualTo(0), what + ": bytes allocated in the best round of " + callsPerRound + " calls");
-            Assert.That(allocatingRounds, Is.LessThanOrEqualTo(1),
-                what + ": rounds of " + callsPerRound + " calls that allocated (bytes per round: " + perRound + ")");
+            string perRound = " (bytes per round: " + string.Join(", ", bytes) + ")";
+            Assert.That(bytes.Min(), Is.EqualTo(0), what + ": bytes allocated in the best round of " + callsPerRound + " calls" + perRound);
+            Assert.That(bytes.Count(b => b > 0), Is.LessThanOrEqualTo(1),
+                what + ": rounds of " + callsPerRound + " calls that allocated" + perRound);
         }
     }
 }
