@@ -4,17 +4,20 @@ using EgoMDM.Onnx;
 
 namespace EgoMDM.Cli
 {
-    /// <summary>Options shared by the verbs that run the model: --model, --steps, --seed, --noise-refresh.</summary>
+    /// <summary>Options shared by the verbs that run the model: --model, --steps, --seed, --noise-refresh,
+    /// --foot-plant.</summary>
     public sealed class TrackerOptions
     {
-        public static readonly string[] Valued = { "model", "steps", "seed", "noise-refresh" };
+        public static readonly string[] Valued = { "model", "steps", "seed", "noise-refresh", "foot-plant" };
         public const string Help =
             "  --model DIR     model folder with egomdm.json (default: the bundled Runtime/Models)\n" +
             "  --steps K       DDIM steps per frame, 1..1000 (default: the model's, 5)\n" +
             "  --seed N        seed of the diffusion noise and of --masking seed; session i of a list uses N + i,\n" +
             "                  as the trainer's evaluate does per clip (default 12345)\n" +
             "  --noise-refresh R  share of the diffusion noise redrawn each frame, 0..1: 0 keeps one draw per\n" +
-            "                  session (temporally coherent, default), 1 draws independent noise per frame\n";
+            "                  session (temporally coherent, default), 1 draws independent noise per frame\n" +
+            "  --foot-plant W  how strongly contact feet stay planted, 0..1 (IkSettings.footPlantWeight;\n" +
+            "                  default 0.5, 0 = off)\n";
 
         /// <summary>The trainer's evaluate default, so both sides draw the same masks and noise by default.</summary>
         public const ulong DefaultSeed = 12345;
@@ -23,6 +26,7 @@ namespace EgoMDM.Cli
         public int Steps;
         public ulong Seed;
         public float NoiseRefresh;
+        public float FootPlant;
 
         public static TrackerOptions From(string verb, CommandLine cl) => new TrackerOptions
         {
@@ -30,6 +34,7 @@ namespace EgoMDM.Cli
             Steps = cl.Int(verb, "steps", 0, 1, 1000),
             Seed = cl.ULong(verb, "seed", DefaultSeed),
             NoiseRefresh = cl.Float(verb, "noise-refresh", 0f, 0f, 1f),
+            FootPlant = cl.Float(verb, "foot-plant", IkSettings.DefaultFootPlantWeight, 0f, 1f),
         };
 
         public BodyTracker CreateTracker(OnnxMotionModel model)
@@ -38,6 +43,7 @@ namespace EgoMDM.Cli
             settings.samplingSteps = Steps > 0 ? Steps : model.Info.DefaultSamplingSteps;
             settings.noiseSeed = Seed;
             settings.noiseRefresh = NoiseRefresh;
+            settings.ik.footPlantWeight = FootPlant;
             return new BodyTracker(model, model, model.Info, settings);
         }
 

@@ -107,12 +107,12 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
             _, _, heading = C.frame_from_hmd(dev[:, 0, :3], R.normalize(dev[:, 0, 3:]))  # the same for every K
         for k in steps:
             x0 = predict(model, cond_m, k if k > 0 else None, clip_seed)
-            pred = S.decode(x0, dev, mask, body, ik_settings)["positions"]
+            pred = S.decode_session(x0, dev, mask, body, ik_settings)["positions"]
             acc[k].add(pred, gt, mask if masking != "none" else None)
             if styles is not None:
                 _add_style_terms(style_sums[k], (style, "all"), pred, gt, heading)
             if diversity_samples > 1 and k > 0:
-                samples = [pred] + [S.decode(predict(model, cond_m, k, clip_seed + 7919 * (i + 1)), dev, mask, body,
+                samples = [pred] + [S.decode_session(predict(model, cond_m, k, clip_seed + 7919 * (i + 1)), dev, mask, body,
                                              ik_settings)["positions"] for i in range(diversity_samples - 1)]
                 acc[k].add_diversity(np.stack(samples))
         frames += n
@@ -163,9 +163,9 @@ def markdown_table(rows: Sequence[dict], masking: str) -> str:
 def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps: Sequence[int], masking: str,
         max_clips: Optional[int] = None, seed: int = 12345, predict: Optional[PredictFn] = None,
         diversity_samples: int = 0, log=None, reference: bool = True, noise_refresh: float = 0.0,
-        by_style: bool = False) -> dict:
+        by_style: bool = False, ik_settings: Optional[S.IkSettings] = None) -> dict:
     """models: [(label, model)]. Returns the JSON-able report (rows, table, split, clips, frames; with
-    ``by_style`` also style_rows and style_table)."""
+    ``by_style`` also style_rows and style_table). ``ik_settings`` None: the runtime's defaults."""
     clips = clip_indices(data, split, max_clips)
     if not clips:
         raise ValueError(f"split {split!r} has no clips in this cache")
@@ -183,7 +183,7 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
     for label, model in models:
         styles = {} if by_style else None
         res = evaluate_model(model, data, clips, steps, masking, seed, predict, diversity_samples, log=log,
-                             noise_refresh=noise_refresh, styles=styles)
+                             ik_settings=ik_settings, noise_refresh=noise_refresh, styles=styles)
         for k, m in res.items():
             rows.append({"model": label, "steps": k, "metrics": {c: float(v) for c, v in m.items()}})
         for k, per in (styles or {}).items():
@@ -191,8 +191,9 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
                 style_rows.append({"model": label, "steps": k, "style": st,
                                    "metrics": {c: float(v) for c, v in per[st].items()}})
     frames = int(sum(int(data["clip_len"][c]) for c in clips))
+    plant = (ik_settings or S.IkSettings()).sanitized_foot_plant_weight()
     report = {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
-              "noise_refresh": noise_refresh, "rows": rows, "table": markdown_table(rows, masking)}
+              "noise_refresh": noise_refresh, "foot_plant_weight": plant, "rows": rows, "table": markdown_table(rows, masking)}
     if by_style:
         report["style_rows"] = style_rows
         report["style_table"] = style_table(style_rows)
@@ -226,6 +227,8 @@ def main(argv=None) -> int:
                     help="share of the DDIM noise redrawn per frame: 0 one coherent draw (default), 1 independent")
     ap.add_argument("--by-style", action="store_true",
                     help="also a table per motion style, with the error left once each clip's constant offset is removed")
+    ap.add_argument("--foot-plant", type=float, default=S.FOOT_PLANT_DEFAULT_WEIGHT,
+                    help="foot plant weight (IkSettings.footPlantWeight; model.md decoding step 0): 0 = off")
     ap.add_argument("--json", default=None)
     a = ap.parse_args(argv)
 
@@ -242,9 +245,9 @@ def main(argv=None) -> int:
             m.eval()
     report = run(models, data, a.split, a.steps, a.masking, a.max_clips, a.seed, diversity_samples=a.diversity,
                  log=lambda s: print(s, file=sys.stderr, flush=True), noise_refresh=a.noise_refresh,
-                 by_style=a.by_style)
+                 by_style=a.by_style, ik_settings=S.IkSettings(foot_plant_weight=a.foot_plant))
     print(f"split {report['split']}, masking {report['masking']}, {report['clips']} clips, "
-          f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min)\n")
+          f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min), foot plant {report['foot_plant_weight']}\n")
     print(report["table"])
     if a.by_style:
         print("\n" + report["style_table"])

@@ -164,7 +164,7 @@ def write_goldens(model: EgoMDM, golden_dir: str = GOLDEN_DIR) -> list:
     """model.txt from these weights; the schedule; the signal/decode files of the modules that exist."""
     from .golden_model import write_model_golden, write_schedule
     written = [write_schedule(golden_dir), write_model_golden(model, golden_dir)]
-    for module in ("egomdm_train.golden_signals", "egomdm_train.golden_decode"):
+    for module in ("egomdm_train.golden_signals", "egomdm_train.golden_decode", "egomdm_train.golden_plant"):
         try:
             mod = importlib.import_module(module)
         except ImportError:

@@ -68,10 +68,55 @@ class LimbSettings:
 
 @dataclass
 class IkSettings:
-    """Settings of the four limbs in ``body.LIMBS`` order: left arm, right arm, left leg, right leg, and the
-    head anchor (C# ``IkSettings.headAnchorWeight``: 1 puts the head joint where the HMD says, 0 is off)."""
+    """Settings of the four limbs in ``body.LIMBS`` order: left arm, right arm, left leg, right leg, the
+    head anchor (C# ``IkSettings.headAnchorWeight``: 1 puts the head joint where the HMD says, 0 is off) and
+    the foot plant (C# ``IkSettings.footPlantWeight``, ``plant_feet``; used by ``decode_session`` only)."""
     limbs: Tuple[LimbSettings, ...] = field(default_factory=lambda: tuple(LimbSettings() for _ in range(4)))
     head_anchor_weight: float = 1.0
+    foot_plant_weight: float = 0.5
+
+    def sanitized_foot_plant_weight(self) -> float:
+        """C# ``IkSettings.SanitizedFootPlantWeight``: non-finite means the default, else clamped to [0, 1]."""
+        w = self.foot_plant_weight
+        return min(max(w, 0.0), 1.0) if np.isfinite(w) else FOOT_PLANT_DEFAULT_WEIGHT
+
+
+# Foot plant (model.md, decoding step 0; C# FootPlanter).
+FOOT_PLANT_DEFAULT_WEIGHT = 0.5
+FOOT_PLANT_RELEASE = 0.20  # m: a planted ankle this far (horizontally) from the network's lets go
+_PLANT_ANKLES = (7, 8)     # L_ankle, R_ankle: contact entries 0 and 1
+
+
+def plant_feet(x, origin, yaw, weight: float = FOOT_PLANT_DEFAULT_WEIGHT) -> np.ndarray:
+    """Frame by frame, the foot plant of model.md (decoding step 0), mirroring the C# ``FootPlanter`` from a
+    reset state: each ankle's relative position (horizontal part only) moves toward where the previous frame's
+    planted ankle stood in the world, by ``weight`` times the ankle's contact probability. An ankle more than
+    ``FOOT_PLANT_RELEASE`` away is released (not pulled), and a frame whose pelvis, ankle or origin is not finite
+    leaves that ankle alone and forgets it. x [n,125] de-normalised, origin [n,3], yaw [n]; returns a copy."""
+    out = np.array(x, dtype=np.float64, copy=True)
+    n = out.shape[0]
+    origin = np.asarray(origin, dtype=np.float64).reshape(n, 3)
+    yq = R.yaw(np.asarray(yaw, dtype=np.float64).reshape(n))
+    w = min(max(weight, 0.0), 1.0) if np.isfinite(weight) else 0.0  # as C# Apply; IkSettings sanitises first
+    prev = [None, None]
+    for t in range(n):
+        pel = out[t, PELVIS_POS]
+        for k, j in enumerate(_PLANT_ANKLES):
+            s = _REL_START[j]
+            rel = out[t, s:s + 3]
+            if not (np.all(np.isfinite(rel)) and np.all(np.isfinite(pel)) and np.all(np.isfinite(origin[t]))):
+                prev[k] = None
+                continue
+            if prev[k] is not None and w > 0.0:
+                want = R.rotate(R.conj(yq[t]), prev[k] - origin[t]) - pel
+                dx, dz = want[0] - rel[0], want[2] - rel[2]
+                if dx * dx + dz * dz <= FOOT_PLANT_RELEASE ** 2:
+                    c = out[t, k]
+                    pull = w * (min(max(c, 0.0), 1.0) if np.isfinite(c) else 0.0)
+                    rel[0] += pull * dx
+                    rel[2] += pull * dz
+            prev[k] = origin[t] + R.rotate(yq[t], pel + rel)
+    return out
 
 
 def head_from_hmd(hmd_pos, hmd_rot, offsets) -> np.ndarray:
@@ -217,6 +262,18 @@ def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[s
     origin, yaw, _ = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
     head = head_from_hmd(dpos[:, HMD], drot[:, HMD], offsets)
     return decode_in_frame(x, origin, yaw, dpos[:, 1:3], drot[:, 1:3], masks, offsets, ik_settings, head)
+
+
+def decode_session(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[str, np.ndarray]:
+    """What the runtime's ``BodyTracker`` does with one session's samples: the foot plant (``plant_feet``,
+    stateful over the frames, reset at frame 0), then ``decode``. Arguments as for ``decode``."""
+    if ik_settings is None:
+        ik_settings = IkSettings()
+    dpos, drot = _as_devices(devices)
+    origin, yaw, _ = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
+    w = ik_settings.sanitized_foot_plant_weight()
+    planted = plant_feet(x, origin, yaw, w) if w > 0.0 else x
+    return decode(planted, devices, masks, offsets, ik_settings)
 
 
 def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_settings: IkSettings = None,

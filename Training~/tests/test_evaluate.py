@@ -59,8 +59,10 @@ def oracle_predict(model, cond, steps, seed):
 
 def test_oracle_model_scores_zero_error(data):
     model = OracleModel(data)
-    rep = E.run([("oracle", model)], data, "heldout", [2, 5], "none", predict=oracle_predict)
-    assert rep["clips"] == 2 and rep["frames"] == 90
+    # The foot plant off: the truth must come back exactly through prediction, decoding and metrics.
+    rep = E.run([("oracle", model)], data, "heldout", [2, 5], "none", predict=oracle_predict,
+                ik_settings=S.IkSettings(foot_plant_weight=0.0))
+    assert rep["clips"] == 2 and rep["frames"] == 90 and rep["foot_plant_weight"] == 0.0
     assert [r["steps"] for r in rep["rows"]] == [-1, 2, 5]
     assert rep["rows"][0]["model"] == "ground-truth" and rep["rows"][0]["metrics"]["MPJPE"] == 0
     assert rep["rows"][0]["metrics"]["Jitter"] > 0
@@ -69,6 +71,10 @@ def test_oracle_model_scores_zero_error(data):
         assert m["MPJPE"] < 1e-3 and m["HPE"] < 1e-3 and m["MPJVE"] < 0.1  # float32 cache: ~1e-5 m
     assert "| oracle | 5 |" in rep["table"]
     assert sorted(c[1] for c in model.calls) == [2, 2, 5, 5]
+    # With the default plant the truth's contact feet (which move under 1 cm a frame) lag a little, no more.
+    planted = E.run([("oracle", model)], data, "heldout", [5], "none", predict=oracle_predict)
+    assert planted["foot_plant_weight"] == S.FOOT_PLANT_DEFAULT_WEIGHT
+    assert 0.0 < planted["rows"][1]["metrics"]["MPJPE"] < 0.1
 
 
 def test_masking_seed_reports_masked_hand_error_and_noisy_model_scores_worse(data):
@@ -139,7 +145,8 @@ def test_by_style_splits_the_error_and_removes_each_clips_offset(data):
         if len(x) == 40:
             x[:, S.PELVIS_POS.start] += 0.03
         return x
-    rep = E.run([("o", model)], d, "heldout", [5], "none", predict=shifted, by_style=True)
+    rep = E.run([("o", model)], d, "heldout", [5], "none", predict=shifted, by_style=True,
+                ik_settings=S.IkSettings(foot_plant_weight=0.0))  # exact truth for the unshifted style
     rows = {r["style"]: r["metrics"] for r in rep["style_rows"]}
     assert sorted(rows) == ["all", "fast", "slow"]
     assert (rows["slow"]["frames"], rows["fast"]["frames"], rows["all"]["frames"]) == (50, 40, 90)

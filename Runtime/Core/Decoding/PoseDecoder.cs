@@ -64,7 +64,7 @@ namespace EgoMDM.Core
             for (int i = 0; i < n; i++) x[i] = float.IsFinite(x0[i]) ? x0[i] : 0f;
             for (int i = n; i < SampleLayout.Size; i++) x[i] = 0f;
 
-            SanitizeFrame(frame, out Vec3 origin, out Quat yRot);
+            frame.GetSanitized(out Vec3 origin, out Quat yRot);
             BodyShape body = shape.IsValid ? shape : BodyShape.Default;
 
             // Step 1-2: the pelvis in the world and every rot6d joint; limb rotations stay identity until the IK.
@@ -152,17 +152,5 @@ namespace EgoMDM.Core
         }
 
         static Vec3 Read3(ReadOnlySpan<float> x, int start) => new Vec3(x[start], x[start + 1], x[start + 2]);
-
-        static void SanitizeFrame(in CanonicalFrame frame, out Vec3 origin, out Quat yRot)
-        {
-            if (frame.origin.IsFinite && frame.rotation.IsFinite && frame.rotation.LengthSquared > 1e-12f)
-            {
-                origin = frame.origin;
-                yRot = Quat.NormalizeSafe(frame.rotation);
-                return;
-            }
-            origin = frame.origin.IsFinite ? frame.origin : Vec3.Zero;
-            yRot = Quat.YawRotation(float.IsFinite(frame.yaw) ? frame.yaw : 0f);
-        }
     }
 }

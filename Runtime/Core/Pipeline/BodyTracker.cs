@@ -6,7 +6,7 @@ namespace EgoMDM.Core
     /// <summary>
     /// The per-frame full-body pipeline of one avatar: device samples in (any rate, any arrival order across
     /// devices), a <see cref="BodyPose"/> out at every 60 Hz tick (signals -> recurrent step -> K DDIM steps ->
-    /// decode -> analytical limb IK), interpolated between ticks for the display rate by <see cref="Sample"/>.
+    /// foot plant -> decode -> analytical limb IK), interpolated between ticks for the display rate by <see cref="Sample"/>.
     /// Everything is allocated in the constructor; <see cref="AddSample"/>, <see cref="Update"/> and
     /// <see cref="Sample"/> allocate nothing. Not thread-safe: one tracker per avatar.
     /// <para>Bad input, each with a fixed behaviour (counted in <see cref="Counters"/>):
@@ -15,9 +15,9 @@ namespace EgoMDM.Core
     /// a timestamp that repeats its device's newest, or goes back to or before the newest tick already run, is
     /// dropped (older samples that arrive late but before their tick are used);
     /// a controller with no sample for <see cref="BodyTrackerSettings.deviceTimeout"/> is untracked;
-    /// an untracked, invalid or vanished head holds the last pose (velocities restart when it returns);
+    /// an untracked, invalid or vanished head holds the last pose (velocities and the foot plant restart when it returns);
     /// a head jump over <see cref="BodyTrackerSettings.teleportDistance"/> between two samples is a teleport:
-    /// the recurrent state resets to zeros and velocities restart at zero;
+    /// the recurrent state resets to zeros, velocities restart at zero and planted feet are released;
     /// falling more than <see cref="BodyTrackerSettings.maxCatchUpTicks"/> behind skips to the newest tick.
     /// A model whose sizes do not match is refused by the constructor (ArgumentException).</para>
     /// </summary>
@@ -29,6 +29,7 @@ namespace EgoMDM.Core
         readonly DeviceResampler _resampler = new DeviceResampler();
         readonly float[] _cond = new float[ConditionLayout.Size];
         readonly float[] _sample = new float[SampleLayout.Size];
+        readonly float[] _planted = new float[SampleLayout.Size];
         readonly float[] _bodyFeatures = new float[BodyShape.ConditionFeatureCount];
         readonly double[] _lastTimestamp = new double[DeviceCount];
         readonly Quat[] _lastRotation = new Quat[DeviceCount];
@@ -38,6 +39,7 @@ namespace EgoMDM.Core
 
         BodyTrackerSettings _settings;
         SignalBuilder _signals;
+        FootPlanter _planter;
         TickClock _clock;
         bool _clockStarted, _originFixed;
         bool _headLost;
@@ -77,7 +79,7 @@ namespace EgoMDM.Core
         public double CurrentTime => _poseCount > 0 ? _currentTime : double.NaN;
         /// <summary>Time of the next tick to run (NaN until the first head sample fixes the clock).</summary>
         public double NextTickTime => _clockStarted ? _clock.NextTime : double.NaN;
-        /// <summary>The last tick's de-normalised sample (125 floats).</summary>
+        /// <summary>The last tick's de-normalised sample (125 floats), as the network gave it (before the foot plant).</summary>
         public ReadOnlySpan<float> LastSample => _sample;
         /// <summary>The last tick's condition vector (69 floats).</summary>
         public ReadOnlySpan<float> LastCondition => _cond;
@@ -130,7 +132,7 @@ namespace EgoMDM.Core
         void ResetInputs()
         {
             _resampler.Clear();
-            _signals.Reset();
+            ResetContinuity();
             for (int d = 0; d < DeviceCount; d++)
             {
                 _lastTimestamp[d] = double.NegativeInfinity;
@@ -214,7 +216,7 @@ namespace EgoMDM.Core
                 long skip = (long)due - 1;
                 _clock.nextIndex += skip;
                 _counters.skippedTicks += skip;
-                _signals.Reset();
+                ResetContinuity();
             }
             int ran = 0;
             while (ran <= _settings.maxCatchUpTicks && _clock.TryAdvance(now, out double t))
@@ -250,14 +252,14 @@ namespace EgoMDM.Core
             if (_headLost)
             {
                 _headLost = false;
-                _signals.Reset();
+                ResetContinuity();
             }
             if (_teleportPending && t > _teleportAfter)
             {
                 _teleportPending = false;
                 _counters.teleports++;
                 _sampler.ResetState();
-                _signals.Reset();
+                ResetContinuity();
             }
             _signals.Build(head, left, right, _bodyFeatures, _cond, out CanonicalFrame frame);
             long t1 = Stopwatch.GetTimestamp();
@@ -265,8 +267,10 @@ namespace EgoMDM.Core
             _sampler.Step(_cond, _sample);
             long t2 = Stopwatch.GetTimestamp();
 
+            Array.Copy(_sample, _planted, SampleLayout.Size);
+            _planter.Apply(_planted, frame, _settings.ik.SanitizedFootPlantWeight);
             BodyPose pose = default;
-            PoseDecoder.Decode(_sample, frame, head, left, right, _settings.shape, _settings.ik, ref pose);
+            PoseDecoder.Decode(_planted, frame, head, left, right, _settings.shape, _settings.ik, ref pose);
             PushPose(pose, t);
             long t3 = Stopwatch.GetTimestamp();
             _timings = new TickTimings
@@ -276,6 +280,13 @@ namespace EgoMDM.Core
                 denoiser = _sampler.LastDenoiserTicks,
                 decode = t3 - t2,
             };
+        }
+
+        /// <summary>What depends on the previous tick's signals: velocities and the planted feet.</summary>
+        void ResetContinuity()
+        {
+            _signals.Reset();
+            _planter.Reset();
         }
 
         bool Present(int d, double t) =>

@@ -43,6 +43,23 @@ namespace EgoMDM.Core
             return new CanonicalFrame(origin, yaw);
         }
 
+        /// <summary>
+        /// The origin and rotation to use for a frame that may be corrupt (a default value, a deserialised one): this
+        /// frame's when they are finite and the rotation is not zero, else rebuilt from <see cref="yaw"/> (origin 0 if
+        /// that is not finite either, yaw 0 if it is not finite). Used by the decoder and the foot plant.
+        /// </summary>
+        public readonly void GetSanitized(out Vec3 sanitizedOrigin, out Quat sanitizedRotation)
+        {
+            if (origin.IsFinite && rotation.IsFinite && rotation.LengthSquared > 1e-12f)
+            {
+                sanitizedOrigin = origin;
+                sanitizedRotation = Quat.NormalizeSafe(rotation);
+                return;
+            }
+            sanitizedOrigin = origin.IsFinite ? origin : Vec3.Zero;
+            sanitizedRotation = Quat.YawRotation(float.IsFinite(yaw) ? yaw : 0f);
+        }
+
         public Vec3 ToCanonicalPoint(Vec3 worldPoint) => Quat.Inverse(rotation) * (worldPoint - origin);
         public Vec3 ToCanonicalVector(Vec3 worldVector) => Quat.Inverse(rotation) * worldVector;
         public Quat ToCanonical(Quat worldRotation) => Quat.Inverse(rotation) * worldRotation;

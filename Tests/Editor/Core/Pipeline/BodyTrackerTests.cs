@@ -260,6 +260,39 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void AContactFootStaysPlantedWhileTheBodyWalksAndLastSampleKeepsTheNetworksOutput()
+        {
+            float Drift(float plantWeight, out float[] lastSample)
+            {
+                var tracker = Create(out _, out OracleDenoiser denoiser);
+                // A standing sample whose feet the network calls planted: pelvis 0.93 m up, ankles below the hips.
+                denoiser.Clean[0] = denoiser.Clean[1] = 1f;
+                denoiser.Clean[5] = 0.93f;
+                int la = SampleLayout.RelativePosition(6);
+                denoiser.Clean[la] = -0.1f; denoiser.Clean[la + 1] = -0.75f; denoiser.Clean[la + 2] = 0.05f;
+                IkSettings ik = IkSettings.Default;
+                ik.footPlantWeight = plantWeight;
+                tracker.SetIk(ik);
+                Vec3 first = default, last = default;
+                for (int i = 0; i < 10; i++)
+                {
+                    Feed(tracker, i * Dt, Walk(i * Dt));
+                    tracker.Update(i * Dt);
+                    last = tracker.CurrentPose.Position((int)Joint.LeftAnkle);
+                    if (i == 0) first = last;
+                }
+                lastSample = tracker.LastSample.ToArray();
+                Assert.That(lastSample, Is.EqualTo(denoiser.Clean), "LastSample is the network's output, unplanted");
+                return new Vec3(last.x - first.x, 0f, last.z - first.z).Length;
+            }
+            float walked = Drift(0f, out _);
+            float planted = Drift(1f, out _);
+            // The body walks 0.5 m/s forward and 0.2 m/s sideways: 8.4 cm in 9 ticks.
+            Assert.That(walked, Is.EqualTo(0.0838f).Within(0.01f), "without the plant the foot goes with the body");
+            Assert.That(planted, Is.LessThan(1e-3f), "with weight 1 a contact foot stays where it stood");
+        }
+
+        [Test]
         public void SmallJumpsAreNotTeleports()
         {
             var tracker = Create();
