@@ -75,7 +75,8 @@ namespace EgoMDM.Cli
             return cells;
         }
 
-        public static string Json(IReadOnlyList<Row> rows, Row overall, string model, int steps, string masking, ulong seed)
+        public static string Json(IReadOnlyList<Row> rows, Row overall, string model, int steps, string masking, ulong seed,
+            float footPlant)
         {
             using var stream = new MemoryStream();
             using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true }))
@@ -85,6 +86,7 @@ namespace EgoMDM.Cli
                 w.WriteNumber("steps", steps);
                 w.WriteString("masking", masking);
                 w.WriteNumber("seed", seed);
+                w.WriteNumber("foot_plant", footPlant);
                 w.WritePropertyName("sessions");
                 w.WriteStartArray();
                 foreach (Row r in rows) WriteRow(w, r);

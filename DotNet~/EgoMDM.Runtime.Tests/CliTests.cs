@@ -145,7 +145,7 @@ namespace EgoMDM.Runtime.Tests
             StringAssert.StartsWith("HIERARCHY", text);
             StringAssert.Contains("Frames: 90", text);
             byte[] head = new byte[8];
-            using (var f = File.OpenRead(png)) f.Read(head, 0, 8);
+            using (var f = File.OpenRead(png)) f.ReadExactly(head, 0, 8);
             CollectionAssert.AreEqual(new byte[] { 0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A }, head, "PNG signature");
         }
 
@@ -161,6 +161,27 @@ namespace EgoMDM.Runtime.Tests
             Assert.Greater(overall.GetProperty("mpjpe_cm").GetDouble(), 0.0);
             Assert.Greater(overall.GetProperty("hpe_masked_cm").GetDouble(), 0.0, "left hand masked throughout");
             Assert.AreEqual("left", doc.RootElement.GetProperty("masking").GetString());
+        }
+
+        [Test]
+        public void EvalFootPlantOptionReachesTheTracker()
+        {
+            double Jitter(string weight, out double reported)
+            {
+                int rc = Run(out string o, out string e, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--json",
+                    "--steps", "1", "--foot-plant", weight);
+                Assert.AreEqual(ExitCode.Ok, rc, e);
+                using var doc = System.Text.Json.JsonDocument.Parse(o);
+                reported = doc.RootElement.GetProperty("foot_plant").GetDouble();
+                return doc.RootElement.GetProperty("overall").GetProperty("jitter_1e2_m_s3").GetDouble();
+            }
+            double off = Jitter("0", out double w0), on = Jitter("1", out double w1);
+            Assert.AreEqual(0.0, w0);
+            Assert.AreEqual(1.0, w1);
+            Assert.AreNotEqual(off, on, "the weight changes the reconstruction");
+            int bad = Run(out _, out string err, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--foot-plant", "2");
+            Assert.AreNotEqual(ExitCode.Ok, bad);
+            StringAssert.Contains("foot-plant", err);
         }
 
         [Test]
