@@ -48,3 +48,16 @@ def read_golden(path: str) -> Dict[str, np.ndarray]:
                 raise ValueError(f"{path}:{n}: expected 'key: values'")
             out[key.strip()] = np.array([float(t) for t in rest.split()], dtype=np.float64)
     return out
+
+
+def assert_matches_committed(name: str, fresh_dir: str, atol: float = 0.0,
+                             committed_dir: str = GOLDEN_DIR) -> Dict[str, np.ndarray]:
+    """Asserts that ``fresh_dir/name`` (just regenerated) has the committed file's keys and values (to ``atol``;
+    0 = bit-identical), so a stale golden file fails its test; returns the fresh entries."""
+    committed_path = os.path.join(committed_dir, name)
+    assert os.path.exists(committed_path), f"{committed_path} is missing: regenerate it"
+    fresh, committed = read_golden(os.path.join(fresh_dir, name)), read_golden(committed_path)
+    assert fresh.keys() == committed.keys(), f"{name}: keys differ, regenerate it"
+    for k in fresh:
+        np.testing.assert_allclose(fresh[k], committed[k], rtol=0, atol=atol, err_msg=f"{name}:{k}")
+    return fresh

@@ -1,12 +1,10 @@
 """The foot plant (model.md decoding step 0; sample.plant_feet, C# FootPlanter)."""
-import os
-
 import numpy as np
 
 from egomdm_train import golden_plant as G
 from egomdm_train import rotations as R
 from egomdm_train import sample as S
-from egomdm_train.golden_format import GOLDEN_DIR, read_golden
+from egomdm_train.golden_format import assert_matches_committed
 
 LA, RA = S._REL_START[7], S._REL_START[8]
 
@@ -82,11 +80,7 @@ def test_decode_session_with_the_plant_off_is_decode():
 
 def test_golden_foot_plant_file_is_reproducible(tmp_path):
     G.write(str(tmp_path))
-    fresh = read_golden(os.path.join(str(tmp_path), G.NAME))
-    committed = read_golden(os.path.join(GOLDEN_DIR, G.NAME))
-    assert fresh.keys() == committed.keys()
-    for k in fresh:
-        assert np.array_equal(fresh[k], committed[k]), k
+    fresh = assert_matches_committed(G.NAME, str(tmp_path))
     assert np.all(np.isfinite(np.concatenate(list(fresh.values()))))
     # Every weight above 0 changes the ankles on most frames; weight 0 on none (frames with a NaN entry aside:
     # the file writes the NaN as 0).

@@ -168,15 +168,10 @@ def test_contacts_from_positions_fixture():
 
 
 def test_golden_decode_file_is_reproducible_and_sane(tmp_path):
-    import os
     from egomdm_train import golden_decode as G
-    from egomdm_train.golden_format import GOLDEN_DIR, read_golden
+    from egomdm_train.golden_format import assert_matches_committed
     G.write(str(tmp_path))
-    fresh = read_golden(os.path.join(str(tmp_path), G.NAME))
-    committed = read_golden(os.path.join(GOLDEN_DIR, G.NAME))
-    assert fresh.keys() == committed.keys()
-    for k in fresh:
-        assert np.array_equal(fresh[k], committed[k]), k
+    fresh = assert_matches_committed(G.NAME, str(tmp_path))
     o = fresh["body_offsets"].reshape(22, 3)
     for i in range(int(fresh["cases"][0])):
         p = fresh[f"positions_{i}"].reshape(22, 3)

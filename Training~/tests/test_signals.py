@@ -1,10 +1,8 @@
-import os
-
 import numpy as np
 
 from egomdm_train import golden_signals, signals
 from egomdm_train import rotations as R
-from egomdm_train.golden_format import GOLDEN_DIR, read_golden
+from egomdm_train.golden_format import assert_matches_committed
 
 
 def _random_devices(n, seed=0):
@@ -87,12 +85,7 @@ def test_degenerate_input_gives_finite_output():
 def test_committed_golden_files_are_current(tmp_path):
     golden_signals.write(str(tmp_path))
     for name in ("rng.txt", "masking.txt", "signals.txt"):
-        committed = os.path.join(GOLDEN_DIR, name)
-        assert os.path.exists(committed), name
-        a, b = read_golden(committed), read_golden(str(tmp_path / name))
-        assert a.keys() == b.keys()
-        for k in a:
-            np.testing.assert_allclose(a[k], b[k], rtol=0, atol=1e-12, err_msg=f"{name}:{k}")
+        assert_matches_committed(name, str(tmp_path), atol=1e-12)
 
 
 def test_golden_recording_has_the_promised_features():
