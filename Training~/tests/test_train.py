@@ -168,15 +168,15 @@ def test_a_run_with_weight_averaging_exports_the_average_and_resumes(tmp_path):
 
 
 def test_the_baseline_config_is_the_default_recipe_without_diffusion():
-    # The regression baseline is the bar the diffusion model must clear: it must differ in the mode only (and
-    # in how its length is given: a step count equal to what the default run makes in its time budget).
+    # The regression baseline is the bar the diffusion model must clear: it must differ in the mode only, and
+    # train for the same number of steps.
     from egomdm_train.config import load_config, to_dict
     d = to_dict(load_config(resolve_path("Training~/configs/default.json")))
     r = to_dict(load_config(resolve_path("Training~/configs/regression.json")))
     assert d["model"]["mode"] == "diffusion" and r["model"]["mode"] == "regression"
-    assert r["total_steps"] < d["total_steps"]
+    assert r["total_steps"] == d["total_steps"] < 200000  # both set explicitly, not the dataclass default
     for c in (d, r):
-        for key in ("name", "total_steps"):
+        for key in ("name",):
             del c[key]
         del c["model"]["mode"]
     assert d == r
