@@ -273,7 +273,8 @@ def decode_session(x, devices, masks, offsets, ik_settings: IkSettings = None) -
     origin, yaw, _ = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
     w = ik_settings.sanitized_foot_plant_weight()
     planted = plant_feet(x, origin, yaw, w) if w > 0.0 else x
-    return decode(planted, devices, masks, offsets, ik_settings)
+    head = head_from_hmd(dpos[:, HMD], drot[:, HMD], offsets)
+    return decode_in_frame(planted, origin, yaw, dpos[:, 1:3], drot[:, 1:3], masks, offsets, ik_settings, head)
 
 
 def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_settings: IkSettings = None,

@@ -15,7 +15,8 @@ namespace EgoMDM.Core
     /// ankle untouched and forgotten; a non-finite contact probability pulls nothing; a corrupt frame is sanitised as
     /// the decoder does (<see cref="CanonicalFrame.GetSanitized"/>).
     /// Training~/egomdm_train/sample.py (<c>plant_feet</c>) mirrors it; Tests/Golden/footplant.txt checks that they
-    /// agree. A blittable struct: copy it to fork a session, <see cref="Reset"/> it for a new one.</para>
+    /// agree. A small value type (two positions, two flags; no references): copy it to fork a session,
+    /// <see cref="Reset"/> it for a new one.</para>
     /// </summary>
     public struct FootPlanter
     {
