@@ -29,7 +29,8 @@ namespace EgoMDM.Core
         /// <summary>Whether an ankle (0 left, 1 right) has a position from the previous tick to be pulled toward.</summary>
         public readonly bool HasPlant(int side) => side == 0 ? _hasLeft : _hasRight;
 
-        /// <summary>Where an ankle stood in the world after the previous tick's plant (valid when <see cref="HasPlant"/>).</summary>
+        /// <summary>Where an ankle stood in the world after the previous tick's plant (valid when
+        /// <see cref="HasPlant"/>).</summary>
         public readonly Vec3 Planted(int side) => side == 0 ? _left : _right;
 
         /// <summary>Forgets both ankles: the next tick pulls nothing (a new session, a teleport, a gap).</summary>

@@ -6,7 +6,8 @@ namespace EgoMDM.Core
     /// <summary>
     /// The per-frame full-body pipeline of one avatar: device samples in (any rate, any arrival order across
     /// devices), a <see cref="BodyPose"/> out at every 60 Hz tick (signals -> recurrent step -> K DDIM steps ->
-    /// foot plant -> decode -> analytical limb IK), interpolated between ticks for the display rate by <see cref="Sample"/>.
+    /// foot plant -> decode -> analytical limb IK), interpolated between ticks for the display rate by
+    /// <see cref="Sample"/>.
     /// Everything is allocated in the constructor; <see cref="AddSample"/>, <see cref="Update"/> and
     /// <see cref="Sample"/> allocate nothing. Not thread-safe: one tracker per avatar.
     /// <para>Bad input, each with a fixed behaviour (counted in <see cref="Counters"/>):
@@ -15,7 +16,8 @@ namespace EgoMDM.Core
     /// a timestamp that repeats its device's newest, or goes back to or before the newest tick already run, is
     /// dropped (older samples that arrive late but before their tick are used);
     /// a controller with no sample for <see cref="BodyTrackerSettings.deviceTimeout"/> is untracked;
-    /// an untracked, invalid or vanished head holds the last pose (velocities and the foot plant restart when it returns);
+    /// an untracked, invalid or vanished head holds the last pose (velocities and the foot plant restart when it
+    /// returns);
     /// a head jump over <see cref="BodyTrackerSettings.teleportDistance"/> between two samples is a teleport:
     /// the recurrent state resets to zeros, velocities restart at zero and planted feet are released;
     /// falling more than <see cref="BodyTrackerSettings.maxCatchUpTicks"/> behind skips to the newest tick.
@@ -79,7 +81,8 @@ namespace EgoMDM.Core
         public double CurrentTime => _poseCount > 0 ? _currentTime : double.NaN;
         /// <summary>Time of the next tick to run (NaN until the first head sample fixes the clock).</summary>
         public double NextTickTime => _clockStarted ? _clock.NextTime : double.NaN;
-        /// <summary>The last tick's de-normalised sample (125 floats), as the network gave it (before the foot plant).</summary>
+        /// <summary>The last tick's de-normalised sample (125 floats), as the network gave it (before the foot
+        /// plant).</summary>
         public ReadOnlySpan<float> LastSample => _sample;
         /// <summary>The last tick's condition vector (69 floats).</summary>
         public ReadOnlySpan<float> LastCondition => _cond;

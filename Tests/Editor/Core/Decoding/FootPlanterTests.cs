@@ -24,7 +24,8 @@ namespace EgoMDM.Tests
             frame.ToWorldPoint(new Vec3(x[4] + x[start], x[5] + x[start + 1], x[6] + x[start + 2]));
 
         // A user walking forward and turning: the canonical frame moves 1.5 cm and turns 0.02 rad per tick.
-        static CanonicalFrame Walking(int tick) => new CanonicalFrame(new Vec3(0.015f * tick, 0f, 0.004f * tick), 0.3f + 0.02f * tick);
+        static CanonicalFrame Walking(int tick) =>
+            new CanonicalFrame(new Vec3(0.015f * tick, 0f, 0.004f * tick), 0.3f + 0.02f * tick);
 
         [Test]
         public void PlanterMatchesTheTrainerOnTheGoldenSession()
