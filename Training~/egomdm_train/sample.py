@@ -258,10 +258,7 @@ def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[s
     """x [n,125] (de-normalised), devices [n,3,7] world poses, masks [n,2] (1 = controller tracked),
     offsets [22,3] -> dict(positions [n,22,3], local_rot [n,22,4], global_rot [n,22,4], contacts [n,4],
     root_pos [n,3]). The canonical frame is the HMD's (signals.md); see ``decode_in_frame``."""
-    dpos, drot = _as_devices(devices)
-    origin, yaw, _ = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
-    head = head_from_hmd(dpos[:, HMD], drot[:, HMD], offsets)
-    return decode_in_frame(x, origin, yaw, dpos[:, 1:3], drot[:, 1:3], masks, offsets, ik_settings, head)
+    return _decode_with_devices(x, devices, masks, offsets, ik_settings, plant=False)
 
 
 def decode_session(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[str, np.ndarray]:
@@ -269,12 +266,19 @@ def decode_session(x, devices, masks, offsets, ik_settings: IkSettings = None) -
     stateful over the frames, reset at frame 0), then ``decode``. Arguments as for ``decode``."""
     if ik_settings is None:
         ik_settings = IkSettings()
+    return _decode_with_devices(x, devices, masks, offsets, ik_settings, plant=True)
+
+
+def _decode_with_devices(x, devices, masks, offsets, ik_settings, plant: bool):
+    """``decode_in_frame`` with the canonical frames and head targets of the HMD poses, after the foot plant
+    when ``plant`` (and the settings' weight) asks for it."""
     dpos, drot = _as_devices(devices)
     origin, yaw, _ = C.frame_from_hmd(dpos[:, HMD], drot[:, HMD])
-    w = ik_settings.sanitized_foot_plant_weight()
-    planted = plant_feet(x, origin, yaw, w) if w > 0.0 else x
+    w = ik_settings.sanitized_foot_plant_weight() if plant and ik_settings is not None else 0.0
+    if w > 0.0:
+        x = plant_feet(x, origin, yaw, w)
     head = head_from_hmd(dpos[:, HMD], drot[:, HMD], offsets)
-    return decode_in_frame(planted, origin, yaw, dpos[:, 1:3], drot[:, 1:3], masks, offsets, ik_settings, head)
+    return decode_in_frame(x, origin, yaw, dpos[:, 1:3], drot[:, 1:3], masks, offsets, ik_settings, head)
 
 
 def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_settings: IkSettings = None,
