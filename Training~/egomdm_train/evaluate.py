@@ -112,8 +112,8 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
             if styles is not None:
                 _add_style_terms(style_sums[k], (style, "all"), pred, gt, heading)
             if diversity_samples > 1 and k > 0:
-                samples = [pred] + [S.decode_session(predict(model, cond_m, k, clip_seed + 7919 * (i + 1)), dev, mask, body,
-                                             ik_settings)["positions"] for i in range(diversity_samples - 1)]
+                more = (predict(model, cond_m, k, clip_seed + 7919 * (i + 1)) for i in range(diversity_samples - 1))
+                samples = [pred] + [S.decode_session(x, dev, mask, body, ik_settings)["positions"] for x in more]
                 acc[k].add_diversity(np.stack(samples))
         frames += n
         if log is not None:
@@ -193,7 +193,8 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
     frames = int(sum(int(data["clip_len"][c]) for c in clips))
     plant = (ik_settings or S.IkSettings()).sanitized_foot_plant_weight()
     report = {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
-              "noise_refresh": noise_refresh, "foot_plant_weight": plant, "rows": rows, "table": markdown_table(rows, masking)}
+              "noise_refresh": noise_refresh, "foot_plant_weight": plant,
+              "rows": rows, "table": markdown_table(rows, masking)}
     if by_style:
         report["style_rows"] = style_rows
         report["style_table"] = style_table(style_rows)

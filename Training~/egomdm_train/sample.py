@@ -84,7 +84,7 @@ class IkSettings:
 # Foot plant (model.md, decoding step 0; C# FootPlanter).
 FOOT_PLANT_DEFAULT_WEIGHT = 0.5
 FOOT_PLANT_RELEASE = 0.20  # m: a planted ankle this far (horizontally) from the network's lets go
-_PLANT_ANKLES = (7, 8)     # L_ankle, R_ankle: contact entries 0 and 1
+_PLANT_ANKLES = CONTACT_JOINTS[:2]  # L_ankle, R_ankle: contact entries 0 and 1 and their relative positions
 
 
 def plant_feet(x, origin, yaw, weight: float = FOOT_PLANT_DEFAULT_WEIGHT) -> np.ndarray:
