@@ -206,6 +206,30 @@ def weighted_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor,
 
 
 # ---- evaluation --------------------------------------------------------------------------------------
+def own_estimate_inputs(model: EgoMDM, schedule: Schedule, x_t: torch.Tensor, t: torch.Tensor,
+                        eps: torch.Tensor, ctx: torch.Tensor, share: float) -> torch.Tensor:
+    """Noised inputs as the sampler's later DDIM steps see them, for a ``share`` of the windows.
+
+    At runtime only the first denoiser call (tau = T - 1) sees pure noise; every later call sees x_tau built
+    from the model's own estimate x0_hat, which carries its errors, while training noises the true x0. A
+    denoiser trained only on the latter trusts x_tau at small tau and carries the first estimate's errors
+    forward (egomdm-v6, 100 held-out clips: MPJPE 3.78 after the first call, 3.84 after the fifth). So these
+    windows get x_t = sqrt(ab_t) x0_hat + sqrt(1 - ab_t) eps_hat, the DDIM step from x_{T-1} = eps to t, with
+    x0_hat the model's own (gradient-free) first estimate; the target stays the data, so the later calls
+    learn to correct the first one. At t = T - 1 this is eps itself, as before.
+    """
+    chosen = torch.rand(x_t.shape[0], device=x_t.device) < share
+    if not bool(chosen.any()):
+        return x_t
+    top = torch.full(t.shape + (1,), float(T - 1), dtype=x_t.dtype, device=x_t.device)
+    with torch.no_grad():
+        x0_hat = model.denoise(eps, top, ctx)
+        ab_top = schedule.alphabar[T - 1]
+        eps_hat = (eps - ab_top.sqrt() * x0_hat) / (1.0 - ab_top).sqrt()
+        own = schedule.q_sample(x0_hat, t, eps_hat)
+    return torch.where(chosen[:, None, None], own, x_t)
+
+
 def proxy_mpjpe_cm(pred_x: np.ndarray, gt_x: np.ndarray) -> float:
     """Mean error (cm) of the pelvis and the 8 limb joints placed from x (canonical frame; F's evaluate does
     the real decoded metrics)."""
@@ -461,7 +485,10 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
                 # way make the velocity term punish exactly the frame-to-frame noise leak that shows as jitter.
                 shared = torch.rand(t.shape[0], 1, device=dev) < cfg.shared_t
                 t = torch.where(shared, t[:, :1].expand_as(t), t)
-            x_t = schedule.q_sample(x0n, t, torch.randn_like(x0n))
+            eps = torch.randn_like(x0n)
+            x_t = schedule.q_sample(x0n, t, eps)
+            if cfg.own_estimate > 0:
+                x_t = own_estimate_inputs(model, schedule, x_t, t, eps, ctx, cfg.own_estimate)
             pred = model.denoise(x_t, t.to(torch.float32).unsqueeze(-1), ctx)
         loss, main, vel = weighted_loss(pred, x0n, valid, w, cfg.loss.velocity)
         if cfg.loss.geometry > 0:
