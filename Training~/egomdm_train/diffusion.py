@@ -48,21 +48,25 @@ class Schedule:
 
 
 def ddim_sample(denoise: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], noise: torch.Tensor, k: int,
-                alphabar64: np.ndarray | None = None) -> torch.Tensor:
+                alphabar64: np.ndarray | None = None, calls: int | None = None) -> torch.Tensor:
     """Deterministic DDIM from ``noise`` [..., D]; ``denoise(x, t)`` returns x0 with t shaped like x[..., :1].
 
     The update is computed in float64 and rounded to x's dtype, as the C# DdimSampler does, so the two agree
-    to float32 rounding.
+    to float32 rounding. ``calls`` (a diagnostic, ``evaluate --calls``) stops after that many of the K
+    denoiser calls and returns that call's estimate; None runs all K.
     """
     ab = cosine_alphabar() if alphabar64 is None else alphabar64
     taus = ddim_taus(k)
+    if calls is not None and not 1 <= calls <= k:
+        raise ValueError(f"calls must be in 1..{k}, got {calls}")
+    last = 0 if calls is None else k - calls
     x = noise
     x0 = noise
     for i in range(k - 1, -1, -1):
         tau = taus[i]
         t = torch.full(x.shape[:-1] + (1,), float(tau), dtype=x.dtype, device=x.device)
         x0 = denoise(x, t)
-        if i == 0:
+        if i == last:
             break
         a_now, a_prev = ab[tau], ab[taus[i - 1]]
         x64, x064 = x.double(), x0.double()

@@ -10,6 +10,7 @@ Diffusion noise uses the same per-clip seed. A regression model gives one row wh
 The first row, ``ground-truth``, scores the ground truth against itself: the data's own Jitter, Skate and Ground.
 ``--by-style`` adds MPJPE and LPE per motion style, and the same with each clip's constant error (in the
 heading frame) removed: the share of the error a per-user constant correction could at most recover.
+``--calls J`` scores the estimate after J of the K denoiser calls: what each DDIM step adds.
 """
 from __future__ import annotations
 
@@ -76,16 +77,18 @@ def _is_regression(model) -> bool:
 def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], steps: Sequence[int], masking: str,
                    seed: int = 12345, predict: Optional[PredictFn] = None, diversity_samples: int = 0,
                    ik_settings: Optional[S.IkSettings] = None, log=None,
-                   noise_refresh: float = 0.0, styles: Optional[dict] = None) -> Dict[int, Dict[str, float]]:
+                   noise_refresh: float = 0.0, styles: Optional[dict] = None,
+                   calls: Optional[int] = None) -> Dict[int, Dict[str, float]]:
     """{K: metrics} over ``clips``; K = 0 for a regression model (one call, no steps).
 
     ``styles``, when a dict, receives {K: {style: {frames, MPJPE, LPE, MPJPE_offset_free, LPE_offset_free}}}
     with an ``all`` entry: the error per motion style, and what is left of it once each clip's constant error
-    (heading frame, ``metrics.clip_offset_free_terms``) is removed."""
+    (heading frame, ``metrics.clip_offset_free_terms``) is removed. ``calls`` scores the estimate after that
+    many of the K denoiser calls (``ddim_sample``) instead of the last."""
     if predict is None:
         from functools import partial
         from .sampling import predict_sequence
-        predict = partial(predict_sequence, noise_refresh=noise_refresh)
+        predict = partial(predict_sequence, noise_refresh=noise_refresh, calls=calls)
     from .masking import apply_mask
     steps = [0] if _is_regression(model) else [int(k) for k in steps]
     acc = {k: M.MetricAccumulator() for k in steps}
@@ -163,7 +166,7 @@ def markdown_table(rows: Sequence[dict], masking: str) -> str:
 def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps: Sequence[int], masking: str,
         max_clips: Optional[int] = None, seed: int = 12345, predict: Optional[PredictFn] = None,
         diversity_samples: int = 0, log=None, reference: bool = True, noise_refresh: float = 0.0,
-        by_style: bool = False, ik_settings: Optional[S.IkSettings] = None) -> dict:
+        by_style: bool = False, ik_settings: Optional[S.IkSettings] = None, calls: Optional[int] = None) -> dict:
     """models: [(label, model)]. Returns the JSON-able report (rows, table, split, clips, frames; with
     ``by_style`` also style_rows and style_table). ``ik_settings`` None: the runtime's defaults."""
     clips = clip_indices(data, split, max_clips)
@@ -183,7 +186,7 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
     for label, model in models:
         styles = {} if by_style else None
         res = evaluate_model(model, data, clips, steps, masking, seed, predict, diversity_samples, log=log,
-                             ik_settings=ik_settings, noise_refresh=noise_refresh, styles=styles)
+                             ik_settings=ik_settings, noise_refresh=noise_refresh, styles=styles, calls=calls)
         for k, m in res.items():
             rows.append({"model": label, "steps": k, "metrics": {c: float(v) for c, v in m.items()}})
         for k, per in (styles or {}).items():
@@ -193,7 +196,7 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
     frames = int(sum(int(data["clip_len"][c]) for c in clips))
     plant = (ik_settings or S.IkSettings()).sanitized_foot_plant_weight()
     report = {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
-              "noise_refresh": noise_refresh, "foot_plant_weight": plant,
+              "noise_refresh": noise_refresh, "foot_plant_weight": plant, "calls": calls,
               "rows": rows, "table": markdown_table(rows, masking)}
     if by_style:
         report["style_rows"] = style_rows
@@ -230,8 +233,12 @@ def main(argv=None) -> int:
                     help="also a table per motion style, with the error left once each clip's constant offset is removed")
     ap.add_argument("--foot-plant", type=float, default=S.FOOT_PLANT_DEFAULT_WEIGHT,
                     help="foot plant weight (IkSettings.footPlantWeight; model.md decoding step 0): 0 = off")
+    ap.add_argument("--calls", type=int, default=None,
+                    help="score the estimate after this many of the K denoiser calls (a diagnostic); default all")
     ap.add_argument("--json", default=None)
     a = ap.parse_args(argv)
+    if a.calls is not None and not 1 <= a.calls <= min(a.steps):
+        ap.error(f"--calls must be in 1..{min(a.steps)} (the smallest --steps), got {a.calls}")
 
     import torch
     torch.set_num_threads(1)
@@ -246,9 +253,10 @@ def main(argv=None) -> int:
             m.eval()
     report = run(models, data, a.split, a.steps, a.masking, a.max_clips, a.seed, diversity_samples=a.diversity,
                  log=lambda s: print(s, file=sys.stderr, flush=True), noise_refresh=a.noise_refresh,
-                 by_style=a.by_style, ik_settings=S.IkSettings(foot_plant_weight=a.foot_plant))
+                 by_style=a.by_style, ik_settings=S.IkSettings(foot_plant_weight=a.foot_plant), calls=a.calls)
     print(f"split {report['split']}, masking {report['masking']}, {report['clips']} clips, "
-          f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min), foot plant {report['foot_plant_weight']}\n")
+          f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min), foot plant {report['foot_plant_weight']}"
+          + (f", scored after denoiser call {a.calls}" if a.calls else "") + "\n")
     print(report["table"])
     if a.by_style:
         print("\n" + report["style_table"])

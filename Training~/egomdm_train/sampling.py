@@ -120,11 +120,12 @@ def load_model(path: str) -> EgoMDM:
 
 @torch.no_grad()
 def predict_sequence(model: EgoMDM, cond: np.ndarray, steps: Optional[int] = DEFAULT_STEPS,
-                     seed: int = 0, noise_refresh: float = 0.0) -> np.ndarray:
+                     seed: int = 0, noise_refresh: float = 0.0, calls: Optional[int] = None) -> np.ndarray:
     """cond [n, 69] (already masked) -> de-normalised x0 [n, 125] float32.
 
     Diffusion: DDIM with ``steps`` steps from Pcg32(seed) noise, temporally coherent by ``noise_refresh``
-    (see ``frame_noise``); regression: one call with x = 0, t = 0.
+    (see ``frame_noise``), stopped after ``calls`` denoiser calls when given (``ddim_sample``); regression:
+    one call with x = 0, t = 0.
     """
     cond = np.asarray(cond, dtype=np.float32)
     if cond.ndim != 2 or cond.shape[1] != 69:
@@ -141,7 +142,7 @@ def predict_sequence(model: EgoMDM, cond: np.ndarray, steps: Optional[int] = DEF
     else:
         k = DEFAULT_STEPS if steps is None else int(steps)
         noise = torch.from_numpy(frame_noise(seed, n, noise_refresh)).to(device)
-        xn = ddim_sample(lambda x, t: model.denoise(x, t, ctx), noise, k, _ALPHABAR)
+        xn = ddim_sample(lambda x, t: model.denoise(x, t, ctx), noise, k, _ALPHABAR, calls)
     return model.denormalise_x(xn).cpu().numpy().astype(np.float32)
 
 

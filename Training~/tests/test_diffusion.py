@@ -57,6 +57,27 @@ def test_ddim_with_an_oracle_returns_the_clean_sample(k):
     torch.testing.assert_close(out, clean, rtol=0, atol=1e-9)
 
 
+def test_ddim_stopped_after_j_calls_returns_the_jth_estimate():
+    noise = torch.randn(2, 125, dtype=torch.float64)
+    estimates = []
+
+    def den(x, t):
+        estimates.append(x * 0.5 + float(t[0, 0]))   # a different estimate at every call
+        return estimates[-1]
+
+    full = ddim_sample(den, noise, 5)
+    every = list(estimates)
+    for j in range(1, 6):
+        estimates.clear()
+        out = ddim_sample(den, noise, 5, calls=j)
+        assert len(estimates) == j
+        torch.testing.assert_close(out, every[j - 1], rtol=0, atol=0)
+    torch.testing.assert_close(full, every[-1], rtol=0, atol=0)
+    for bad in (0, 6):
+        with pytest.raises(ValueError):
+            ddim_sample(den, noise, 5, calls=bad)
+
+
 def test_ddim_consistent_eps_denoiser_recovers_x0_from_its_own_noising():
     # A denoiser that knows eps: x0 = (x - sqrt(1-ab) eps)/sqrt(ab) along the DDIM path; checks the update
     # keeps eps fixed (eta = 0), so x after each step equals sqrt(ab_prev) x0 + sqrt(1-ab_prev) eps.

@@ -125,6 +125,34 @@ def test_cli_runs_a_real_untrained_checkpoint(data, tmp_path, capsys):
     assert "| tiny.pt | 2 |" in capsys.readouterr().out
 
 
+def test_cli_calls_scores_the_estimate_after_that_many_denoiser_calls(data, tmp_path):
+    torch = pytest.importorskip("torch")
+    import json
+    from egomdm_train.config import TrainConfig, to_dict
+    from egomdm_train.model import EgoMDM
+    cfg = TrainConfig()
+    cfg.model.hidden, cfg.model.width, cfg.model.blocks = 16, 16, 1
+    torch.manual_seed(1)
+    ckpt = tmp_path / "tiny.pt"
+    torch.save({"config": to_dict(cfg), "model": EgoMDM(cfg.model).state_dict()}, str(ckpt))
+    cache = tmp_path / "cache.npz"
+    np.savez(str(cache), meta_json=np.array(json.dumps({"test": True})), **data)
+
+    def mpjpe(*args):
+        out = tmp_path / "r.json"
+        assert E.main(["--model", str(ckpt), "--data", str(cache), "--max-clips", "1", "--json", str(out),
+                       *args]) == 0
+        rep = json.loads(out.read_text())
+        return rep["calls"], rep["rows"][1]["metrics"]["MPJPE"]
+
+    # Every K starts with one call at tau = 999 on the same noise, so the first call of K = 5 is all of K = 1.
+    assert mpjpe("--steps", "5", "--calls", "1") == (1, mpjpe("--steps", "1")[1])
+    assert mpjpe("--steps", "5", "--calls", "5") == (5, mpjpe("--steps", "5")[1])
+    assert mpjpe("--steps", "5", "--calls", "2")[1] != mpjpe("--steps", "5")[1]
+    with pytest.raises(SystemExit):
+        E.main(["--model", str(ckpt), "--data", str(cache), "--steps", "2", "5", "--calls", "3"])
+
+
 def test_max_clips_spreads_over_the_split():
     d = {"clip_split": np.array([1] * 10 + [0] * 3 + [1] * 10)}
     assert E.clip_indices(d, "heldout", 3) == [0, 13, 22]
