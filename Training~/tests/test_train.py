@@ -253,3 +253,16 @@ def test_training_with_own_estimates_lowers_the_loss_and_keeps_no_graph_through_
     train(cfg, data, str(tmp_path), max_steps=40, quiet=True)
     after = _fixed_batch_loss(load_model(str(tmp_path / "last.pt")), data, cfg)
     assert after < before
+
+
+def test_own_estimate_leaves_a_regression_run_bit_identical(tmp_path):
+    # The shipped configs differ in the mode only, so the baseline trained before own_estimate existed is the
+    # baseline of a recipe that sets it: the option must not touch a regression run, its RNG included.
+    data = synthetic_data(seed=7)
+    for share in (0.0, 1.0):
+        train(_cfg(own_estimate=share, model={"mode": "regression"}), data, str(tmp_path / str(share)),
+              max_steps=6, quiet=True)
+    a = torch.load(tmp_path / "0.0" / "last.pt")
+    b = torch.load(tmp_path / "1.0" / "last.pt")
+    for k in a["model"]:
+        assert torch.equal(a["model"][k], b["model"][k]), k
