@@ -1,3 +1,5 @@
+import json
+
 import numpy as np
 import pytest
 
@@ -104,18 +106,23 @@ def test_diversity_of_a_deterministic_model_is_zero(data):
     assert rep["rows"][1]["metrics"]["Diversity"] == pytest.approx(0.0, abs=1e-9)
 
 
-def test_cli_runs_a_real_untrained_checkpoint(data, tmp_path, capsys):
+def _untrained_checkpoint_and_cache(data, tmp_path, seed):
+    """A tiny untrained diffusion checkpoint and the fixture's clips as a dataset cache, for the CLI."""
     torch = pytest.importorskip("torch")
-    import json
     from egomdm_train.config import TrainConfig, to_dict
     from egomdm_train.model import EgoMDM
     cfg = TrainConfig()
     cfg.model.hidden, cfg.model.width, cfg.model.blocks = 16, 16, 1
-    torch.manual_seed(0)
+    torch.manual_seed(seed)
     ckpt = tmp_path / "tiny.pt"
     torch.save({"config": to_dict(cfg), "model": EgoMDM(cfg.model).state_dict()}, str(ckpt))
     cache = tmp_path / "cache.npz"
     np.savez(str(cache), meta_json=np.array(json.dumps({"test": True})), **data)
+    return ckpt, cache
+
+
+def test_cli_runs_a_real_untrained_checkpoint(data, tmp_path, capsys):
+    ckpt, cache = _untrained_checkpoint_and_cache(data, tmp_path, 0)
     out = tmp_path / "r.json"
     assert E.main(["--model", str(ckpt), "--data", str(cache), "--steps", "1", "2", "--masking", "seed",
                    "--max-clips", "1", "--json", str(out)]) == 0
@@ -126,17 +133,7 @@ def test_cli_runs_a_real_untrained_checkpoint(data, tmp_path, capsys):
 
 
 def test_cli_calls_scores_the_estimate_after_that_many_denoiser_calls(data, tmp_path):
-    torch = pytest.importorskip("torch")
-    import json
-    from egomdm_train.config import TrainConfig, to_dict
-    from egomdm_train.model import EgoMDM
-    cfg = TrainConfig()
-    cfg.model.hidden, cfg.model.width, cfg.model.blocks = 16, 16, 1
-    torch.manual_seed(1)
-    ckpt = tmp_path / "tiny.pt"
-    torch.save({"config": to_dict(cfg), "model": EgoMDM(cfg.model).state_dict()}, str(ckpt))
-    cache = tmp_path / "cache.npz"
-    np.savez(str(cache), meta_json=np.array(json.dumps({"test": True})), **data)
+    ckpt, cache = _untrained_checkpoint_and_cache(data, tmp_path, 1)
 
     def mpjpe(*args):
         out = tmp_path / "r.json"
