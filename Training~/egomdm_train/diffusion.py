@@ -47,6 +47,16 @@ class Schedule:
         return ab.sqrt() * x0 + (1.0 - ab).sqrt() * eps
 
 
+def ddim_step(x: torch.Tensor, x0: torch.Tensor, ab_now, ab_next) -> torch.Tensor:
+    """One deterministic DDIM move (eta = 0) of x at alphaBar ``ab_now`` with the estimate x0 to alphaBar
+    ``ab_next``: the noise implied by (x, x0) is kept. alphaBars are floats or tensors broadcasting to x."""
+    def sqrt(a):
+        return a.sqrt() if torch.is_tensor(a) else math.sqrt(a)
+
+    eps = (x - sqrt(ab_now) * x0) / sqrt(1.0 - ab_now)
+    return sqrt(ab_next) * x0 + sqrt(1.0 - ab_next) * eps
+
+
 def ddim_sample(denoise: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], noise: torch.Tensor, k: int,
                 alphabar64: np.ndarray | None = None, calls: int | None = None) -> torch.Tensor:
     """Deterministic DDIM from ``noise`` [..., D]; ``denoise(x, t)`` returns x0 with t shaped like x[..., :1].
@@ -68,8 +78,5 @@ def ddim_sample(denoise: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], n
         x0 = denoise(x, t)
         if i == last:
             break
-        a_now, a_prev = ab[tau], ab[taus[i - 1]]
-        x64, x064 = x.double(), x0.double()
-        eps = (x64 - math.sqrt(a_now) * x064) / math.sqrt(1.0 - a_now)
-        x = (math.sqrt(a_prev) * x064 + math.sqrt(1.0 - a_prev) * eps).to(x.dtype)
+        x = ddim_step(x.double(), x0.double(), float(ab[tau]), float(ab[taus[i - 1]])).to(x.dtype)
     return x0

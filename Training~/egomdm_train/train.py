@@ -21,7 +21,7 @@ import numpy as np
 import torch
 
 from .config import REPO_ROOT, TrainConfig, load_config, resolve_path, to_dict
-from .diffusion import T, Schedule, ddim_sample
+from .diffusion import T, Schedule, ddim_sample, ddim_step
 from .body import default_offsets
 from .evaluate import spread_evenly
 from .geometry import geometry_loss
@@ -205,7 +205,6 @@ def weighted_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor,
     return masked_mean_with_velocity(pred, target, valid, lambda d2: (d2 * w).sum(-1) / wsum, w_vel)
 
 
-# ---- evaluation --------------------------------------------------------------------------------------
 def own_estimate_inputs(model: EgoMDM, schedule: Schedule, x_t: torch.Tensor, t: torch.Tensor,
                         eps: torch.Tensor, ctx: torch.Tensor, share: float) -> torch.Tensor:
     """Noised inputs as the sampler's later DDIM steps see them, for a ``share`` of the windows.
@@ -224,12 +223,11 @@ def own_estimate_inputs(model: EgoMDM, schedule: Schedule, x_t: torch.Tensor, t:
     top = torch.full(t.shape + (1,), float(T - 1), dtype=x_t.dtype, device=x_t.device)
     with torch.no_grad():
         x0_hat = model.denoise(eps, top, ctx)
-        ab_top = schedule.alphabar[T - 1]
-        eps_hat = (eps - ab_top.sqrt() * x0_hat) / (1.0 - ab_top).sqrt()
-        own = schedule.q_sample(x0_hat, t, eps_hat)
+        own = ddim_step(eps, x0_hat, schedule.alphabar[T - 1], schedule.alphabar[t].unsqueeze(-1))
     return torch.where(chosen[:, None, None], own, x_t)
 
 
+# ---- evaluation --------------------------------------------------------------------------------------
 def proxy_mpjpe_cm(pred_x: np.ndarray, gt_x: np.ndarray) -> float:
     """Mean error (cm) of the pelvis and the 8 limb joints placed from x (canonical frame; F's evaluate does
     the real decoded metrics)."""
