@@ -21,7 +21,7 @@ import numpy as np
 import torch
 
 from .config import REPO_ROOT, TrainConfig, load_config, resolve_path, to_dict
-from .diffusion import T, Schedule, ddim_sample, ddim_step
+from .diffusion import T, Schedule, ddim_sample, ddim_step, ddim_taus
 from .body import default_offsets
 from .evaluate import spread_evenly
 from .geometry import geometry_loss
@@ -203,6 +203,22 @@ def weighted_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor,
                   w_vel: float) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     wsum = w.sum()
     return masked_mean_with_velocity(pred, target, valid, lambda d2: (d2 * w).sum(-1) / wsum, w_vel)
+
+
+def sampler_timesteps(t: torch.Tensor, share: float, k: int) -> torch.Tensor:
+    """Diffusion steps t [B, T] with a ``share`` of the windows moved, all frames alike, to one of the K steps
+    the runtime DDIM sampler visits (``ddim_taus(k)``, each equally likely).
+
+    Uniform t spends almost none of the training on the few steps the sampler actually calls: the first call's
+    tau = T - 1, where x_t is pure noise and the estimate comes from the condition alone, is one step in T.
+    Keeping the other windows at uniform t keeps every K of the seed's Table 1 working.
+    """
+    if share <= 0:
+        return t
+    taus = torch.tensor(ddim_taus(k), dtype=t.dtype, device=t.device)
+    pick = taus[torch.randint(0, k, (t.shape[0], 1), device=t.device)].expand_as(t)
+    on = torch.rand(t.shape[0], 1, device=t.device) < share
+    return torch.where(on, pick, t)
 
 
 def own_estimate_inputs(model: EgoMDM, schedule: Schedule, x_t: torch.Tensor, t: torch.Tensor,
@@ -483,6 +499,7 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
                 # way make the velocity term punish exactly the frame-to-frame noise leak that shows as jitter.
                 shared = torch.rand(t.shape[0], 1, device=dev) < cfg.shared_t
                 t = torch.where(shared, t[:, :1].expand_as(t), t)
+            t = sampler_timesteps(t, cfg.sampler_t, cfg.sampler_steps)
             eps = torch.randn_like(x0n)
             x_t = schedule.q_sample(x0n, t, eps)
             if cfg.own_estimate > 0:

@@ -7,7 +7,7 @@ import torch
 from egomdm_train.config import load_config, resolve_path
 from egomdm_train.train import (SPLIT_TRAIN, block_weights, build_model, epoch_windows, gather_batch,
                                 load_cache, mask_seed_for, synthetic_data, train, weighted_loss)
-from egomdm_train.sampling import load_model
+from egomdm_train.sampling import load_checkpoint, load_model
 
 torch.set_num_threads(1)
 TINY = resolve_path("Training~/configs/tiny.json")
@@ -49,8 +49,8 @@ def test_resume_continues_exactly(tmp_path):
     train(cfg, data, str(tmp_path / "a"), max_steps=12, quiet=True)
     train(cfg, data, str(tmp_path / "b"), max_steps=6, quiet=True)
     train(cfg, data, str(tmp_path / "b"), max_steps=12, resume=True, quiet=True)
-    a = torch.load(tmp_path / "a" / "last.pt")
-    b = torch.load(tmp_path / "b" / "last.pt")
+    a = load_checkpoint(str(tmp_path / "a" / "last.pt"))
+    b = load_checkpoint(str(tmp_path / "b" / "last.pt"))
     assert a["step"] == b["step"] == 12
     for k in a["model"]:
         torch.testing.assert_close(a["model"][k], b["model"][k], rtol=0, atol=1e-6)
@@ -153,7 +153,6 @@ def test_ema_update_is_the_closed_form_average():
 
 
 def test_a_run_with_weight_averaging_exports_the_average_and_resumes(tmp_path):
-    from egomdm_train.sampling import load_checkpoint
     data = synthetic_data(seed=3)
     cfg = _cfg(ema=0.9)
     train(cfg, data, str(tmp_path), max_steps=12, quiet=True)
@@ -255,14 +254,36 @@ def test_training_with_own_estimates_lowers_the_loss_and_keeps_no_graph_through_
     assert after < before
 
 
-def test_own_estimate_leaves_a_regression_run_bit_identical(tmp_path):
-    # The shipped configs differ in the mode only, so the baseline trained before own_estimate existed is the
-    # baseline of a recipe that sets it: the option must not touch a regression run, its RNG included.
+def test_sampler_timesteps_move_whole_windows_to_the_samplers_steps():
+    from egomdm_train.diffusion import ddim_taus
+    from egomdm_train.train import sampler_timesteps
+    g = torch.Generator().manual_seed(8)
+    t = torch.randint(0, 1000, (4000, 6), generator=g)
+    assert sampler_timesteps(t, 0.0, 5) is t
+    torch.manual_seed(1)
+    every = sampler_timesteps(t, 1.0, 5)
+    assert bool((every == every[:, :1]).all())             # one step per window, as the sampler runs a frame
+    values, counts = torch.unique(every[:, 0], return_counts=True)
+    assert values.tolist() == ddim_taus(5)                 # 199, 399, 599, 799, 999 and nothing else
+    assert int(counts.min()) > 700 and int(counts.max()) < 900   # each about 4000 / 5 (sd ~25)
+    torch.manual_seed(2)
+    half = sampler_timesteps(t, 0.5, 10)
+    moved = (half != t).any(1)
+    assert bool((half[~moved] == t[~moved]).all())
+    on_taus = torch.isin(half[:, 0], torch.tensor(ddim_taus(10))) & (half == half[:, :1]).all(1)
+    assert bool(on_taus[moved].all())
+    assert 1850 < int(on_taus.sum()) < 2250                # about half (a few unmoved rows land there too)
+
+
+def test_diffusion_only_options_leave_a_regression_run_bit_identical(tmp_path):
+    # The shipped configs differ in the mode only, so the baseline trained before these options existed is the
+    # baseline of a recipe that sets them: they must not touch a regression run, its RNG included.
     data = synthetic_data(seed=7)
-    for share in (0.0, 1.0):
-        train(_cfg(own_estimate=share, model={"mode": "regression"}), data, str(tmp_path / str(share)),
-              max_steps=6, quiet=True)
-    a = torch.load(tmp_path / "0.0" / "last.pt")
-    b = torch.load(tmp_path / "1.0" / "last.pt")
-    for k in a["model"]:
-        assert torch.equal(a["model"][k], b["model"][k]), k
+    runs = {"off": {}, "own": {"own_estimate": 1.0}, "sampler_t": {"sampler_t": 1.0}}
+    for name, over in runs.items():
+        train(_cfg(model={"mode": "regression"}, **over), data, str(tmp_path / name), max_steps=6, quiet=True)
+    a = load_checkpoint(str(tmp_path / "off" / "last.pt"))
+    for name in ("own", "sampler_t"):
+        b = load_checkpoint(str(tmp_path / name / "last.pt"))
+        for k in a["model"]:
+            assert torch.equal(a["model"][k], b["model"][k]), (name, k)
