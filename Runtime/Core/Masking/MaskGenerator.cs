@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.InteropServices;
 
 namespace EgoMDM.Core
 {
@@ -57,16 +58,9 @@ namespace EgoMDM.Core
         }
 
         /// <summary><see cref="Fill(in MaskWindow, Span{byte}, Span{byte})"/> as booleans (true = tracked).</summary>
-        public static void Fill(in MaskWindow window, Span<bool> left, Span<bool> right)
-        {
-            int n = window.frames;
-            if (left.Length < n || right.Length < n) n = System.Math.Min(left.Length, right.Length);
-            for (int i = 0; i < n; i++)
-            {
-                left[i] = window.IsTracked(0, i);
-                right[i] = window.IsTracked(1, i);
-            }
-        }
+        // A bool is one byte, 1 true and 0 false, so the byte version writes valid booleans through a cast.
+        public static void Fill(in MaskWindow window, Span<bool> left, Span<bool> right) =>
+            Fill(window, MemoryMarshal.Cast<bool, byte>(left), MemoryMarshal.Cast<bool, byte>(right));
 
         /// <summary>Draws and fills one window of <c>min(left.Length, right.Length)</c> frames.</summary>
         public static MaskWindow DrawWindow(ref Pcg32 rng, Span<byte> left, Span<byte> right)
@@ -96,18 +90,7 @@ namespace EgoMDM.Core
         }
 
         /// <summary>Boolean version of <see cref="DrawSequence(ref Pcg32, Span{byte}, Span{byte})"/> (true = tracked).</summary>
-        public static int DrawSequence(ref Pcg32 rng, Span<bool> left, Span<bool> right)
-        {
-            int total = System.Math.Min(left.Length, right.Length);
-            int windows = 0;
-            for (int start = 0; start < total; start += WindowLength)
-            {
-                int n = System.Math.Min(WindowLength, total - start);
-                MaskWindow w = Draw(ref rng, n);
-                Fill(w, left.Slice(start, n), right.Slice(start, n));
-                windows++;
-            }
-            return windows;
-        }
+        public static int DrawSequence(ref Pcg32 rng, Span<bool> left, Span<bool> right) =>
+            DrawSequence(ref rng, MemoryMarshal.Cast<bool, byte>(left), MemoryMarshal.Cast<bool, byte>(right));
     }
 }

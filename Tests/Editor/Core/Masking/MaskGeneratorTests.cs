@@ -80,6 +80,26 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void BooleanMasksAreTheByteMasksAsTrackedFlags()
+        {
+            const int total = 600;
+            byte[] left = new byte[total], right = new byte[total];
+            bool[] bl = new bool[total], br = new bool[total];
+            var a = new Pcg32(11);
+            var b = new Pcg32(11);
+            Assert.That(MaskGenerator.DrawSequence(ref b, bl, br), Is.EqualTo(MaskGenerator.DrawSequence(ref a, left, right)));
+            Assert.That(b.State, Is.EqualTo(a.State));
+            int masked = 0;
+            for (int i = 0; i < total; i++)
+            {
+                Assert.That(bl[i], Is.EqualTo(left[i] == 1), $"left {i}");
+                Assert.That(br[i], Is.EqualTo(right[i] == 1), $"right {i}");
+                masked += (left[i] == 0 ? 1 : 0) + (right[i] == 0 ? 1 : 0);
+            }
+            Assert.That(masked, Is.GreaterThan(0), "seed 11 should mask something in 5 windows");
+        }
+
+        [Test]
         public void LongSequenceIsMaskedInWindowsOf120FromOneStream()
         {
             const int total = 250;
