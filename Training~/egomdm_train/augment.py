@@ -8,6 +8,11 @@ stays where it was. Why: the training styles all stand upright, and a model trai
 under the head; on the held-out ``elderly`` style that left a 5.7 cm forward bias of the pelvis and knees
 (regression baseline, canonical frame), nearly all of its error there. A stooped body lowers and advances the
 head relative to the feet, which the HMD and the body height do show.
+
+Stance: both hips turned outward about the pelvis's forward axis by the same angle, the ankles turned back so
+each foot keeps its orientation, the floor re-levelled. Why: every training clip stands and walks with the
+feet under the hips (Bandai: walks, waves, raises; CMU: two dances), so a model trained on them never puts the
+feet apart; a wide stance lowers the head for the body's height, which the HMD and the body scale show.
 """
 from __future__ import annotations
 
@@ -35,6 +40,11 @@ SPINE_BEND_RANGE = (-10.0, 35.0)   # degrees over spine1..spine3: slight extensi
 _SPINE = (3, 6, 9)
 _NECK_HEAD = (12, 15)
 _LATERAL = np.array([1.0, 0.0, 0.0])  # +X of the parent frame: a positive angle bends towards +Z (forward)
+
+STANCE_PROBABILITY = 0.5           # share of scaled variants that also get a wider stance
+STANCE_RANGE = (0.0, 20.0)         # degrees each hip turns outward: 20 puts the ankles about 0.8 m apart
+_FORWARD = np.array([0.0, 0.0, 1.0])  # +Z of the pelvis frame; a positive angle swings a leg towards +X
+_HIP_KNEE_ANKLE = ((1, 4, 7, -1.0), (2, 5, 8, 1.0))  # left leg outward is -X, right is +X
 
 
 def leg_length(offsets: np.ndarray) -> float:
@@ -82,9 +92,27 @@ def bend_spine(motion: Motion, degrees: float) -> Motion:
                   root=level_floor(motion.offsets, q, motion.root.copy()), fps=motion.fps)
 
 
+def widen_stance(motion: Motion, degrees: float) -> Motion:
+    """The motion with each hip turned ``degrees`` outward about the pelvis's forward axis, and each ankle
+    turned back by the same rotation seen from the ankle, so the feet keep their orientation relative to the
+    pelvis; pelvis and upper body are untouched, the floor is re-levelled (which lowers the body)."""
+    q = motion.local_rot.copy()
+    for hip, knee, ankle, side in _HIP_KNEE_ANKLE:
+        turn = R.from_axis_angle(_FORWARD, side * np.deg2rad(degrees))
+        chain = R.mul(q[:, hip], q[:, knee])                # the ankle's parent frame relative to the pelvis
+        q[:, hip] = R.mul(turn, q[:, hip])
+        # new ankle = chain^-1 turn^-1 chain ankle: the foot's rotation relative to the pelvis is unchanged
+        q[:, ankle] = R.mul(R.mul(R.conj(chain), R.mul(R.conj(turn), chain)), q[:, ankle])
+    return Motion(offsets=np.array(motion.offsets, dtype=np.float64), local_rot=q,
+                  root=level_floor(motion.offsets, q, motion.root.copy()), fps=motion.fps)
+
+
 def augment(motion: Motion, rng: np.random.Generator) -> Motion:
-    """A scaled body and, with probability POSTURE_PROBABILITY, a bent spine (angle uniform in SPINE_BEND_RANGE)."""
+    """A scaled body; with probability POSTURE_PROBABILITY a bent spine (angle uniform in SPINE_BEND_RANGE);
+    with probability STANCE_PROBABILITY a wider stance (angle uniform in STANCE_RANGE)."""
     out = apply_body(motion, random_body(motion.offsets, rng))
     if rng.random() < POSTURE_PROBABILITY:
         out = bend_spine(out, rng.uniform(*SPINE_BEND_RANGE))
+    if rng.random() < STANCE_PROBABILITY:
+        out = widen_stance(out, rng.uniform(*STANCE_RANGE))
     return out

@@ -147,6 +147,40 @@ def test_spine_bend_stoops_the_torso_and_keeps_the_gaze_and_legs():
         for j in (0, 1, 2, 4, 5, 7, 8, 10, 11):
             np.testing.assert_array_equal(b.local_rot[:, j], m.local_rot[:, j])
         assert abs(p1[..., 1].min()) < 1e-9
-    # augment() bends about half of the variants
-    bent = sum(not np.array_equal(augment.augment(m, rs).local_rot, m.local_rot) for _ in range(200))
+    # augment() bends about half of the variants: spine1's local rotation changes only then
+    bent = sum(not np.array_equal(augment.augment(m, rs).local_rot[:, 3], m.local_rot[:, 3]) for _ in range(200))
     assert 70 < bent < 130
+
+
+def test_wider_stance_moves_the_ankles_apart_by_the_closed_form_and_keeps_the_feet_and_torso():
+    offsets = body.default_offsets()
+    still = R.identity((4, 22))
+    m = retarget.Motion(offsets, still, retarget.level_floor(offsets, still, np.tile([0.0, 0.9, 0.0], (4, 1))), 60.0)
+    p0, _ = m.fk()
+    deg = 15.0
+    p1, _ = augment.widen_stance(m, deg).fk()
+    # a straight leg of length L (hip to ankle) swung by a about the hip: the ankle goes out by L sin a and up by
+    # L (1 - cos a), and re-levelling the floor lowers the whole body by that much
+    leg = np.linalg.norm(offsets[4]) + np.linalg.norm(offsets[7])
+    a = np.radians(deg)
+    np.testing.assert_allclose(p1[:, 7, 0], p0[:, 7, 0] - leg * np.sin(a), atol=1e-12)   # left is -X
+    np.testing.assert_allclose(p1[:, 8, 0], p0[:, 8, 0] + leg * np.sin(a), atol=1e-12)
+    np.testing.assert_allclose(p1[:, 15, 1], p0[:, 15, 1] - leg * (1 - np.cos(a)), atol=1e-12)
+
+    rs = np.random.default_rng(5)
+    m = _random_motion(rs, 30, 0.1)
+    p0, g0 = m.fk()
+    w = augment.widen_stance(m, 20.0)
+    p1, g1 = w.fk()
+    for j in (7, 8, 10, 11):   # ankles and feet keep their rotation relative to the pelvis
+        rel0, rel1 = R.mul(R.conj(g0[:, 0]), g0[:, j]), R.mul(R.conj(g1[:, 0]), g1[:, j])
+        np.testing.assert_allclose(np.abs(R.dot(rel0, rel1)), 1.0, atol=1e-9)
+    for j in (0, 3, 4, 5, 6, 9, 12, 15, 16, 17, 18, 19, 20, 21):  # knees, pelvis and upper body untouched
+        np.testing.assert_array_equal(w.local_rot[:, j], m.local_rot[:, j])
+    wide0 = R.rotate(R.conj(g0[:, 0]), p0[:, 8] - p0[:, 7])[:, 0]   # right minus left ankle, pelvis frame
+    wide1 = R.rotate(R.conj(g1[:, 0]), p1[:, 8] - p1[:, 7])[:, 0]
+    assert np.all(wide1 - wide0 > 0.3)
+    assert abs(p1[..., 1].min()) < 1e-9
+    # augment() widens about half of the variants: the ankles' local rotations change only then
+    widened = sum(not np.array_equal(augment.augment(m, rs).local_rot[:, 7], m.local_rot[:, 7]) for _ in range(200))
+    assert 70 < widened < 130
