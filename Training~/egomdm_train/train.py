@@ -21,13 +21,14 @@ import numpy as np
 import torch
 
 from .config import REPO_ROOT, TrainConfig, load_config, resolve_path, to_dict
-from .diffusion import T, Schedule, ddim_sample, ddim_step, ddim_taus
+from .diffusion import Schedule, ddim_sample
 from .body import default_offsets
 from .evaluate import spread_evenly
 from .geometry import geometry_loss
 from .loss import masked_mean_with_velocity
 from .model import COND_DIM, MASK, X_DIM, EgoMDM, count_parameters, normalisation_stats, parameter_split
 from .masking import apply_mask, mask_sequence, mask_window
+from .noising import denoiser_inputs
 from .rng import Pcg32
 from . import mirror, timewarp
 from .sampling import load_checkpoint
@@ -203,44 +204,6 @@ def weighted_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor,
                   w_vel: float) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     wsum = w.sum()
     return masked_mean_with_velocity(pred, target, valid, lambda d2: (d2 * w).sum(-1) / wsum, w_vel)
-
-
-def sampler_timesteps(t: torch.Tensor, share: float, k: int) -> torch.Tensor:
-    """Diffusion steps t [B, T] with a ``share`` of the windows moved, all frames alike, to one of the K steps
-    the runtime DDIM sampler visits (``ddim_taus(k)``, each equally likely).
-
-    Uniform t spends almost none of the training on the few steps the sampler actually calls: the first call's
-    tau = T - 1, where x_t is pure noise and the estimate comes from the condition alone, is one step in T.
-    Keeping the other windows at uniform t keeps every K of the seed's Table 1 working.
-    """
-    if share <= 0:
-        return t
-    taus = torch.tensor(ddim_taus(k), dtype=t.dtype, device=t.device)
-    pick = taus[torch.randint(0, k, (t.shape[0], 1), device=t.device)].expand_as(t)
-    on = torch.rand(t.shape[0], 1, device=t.device) < share
-    return torch.where(on, pick, t)
-
-
-def own_estimate_inputs(model: EgoMDM, schedule: Schedule, x_t: torch.Tensor, t: torch.Tensor,
-                        eps: torch.Tensor, ctx: torch.Tensor, share: float) -> torch.Tensor:
-    """Noised inputs as the sampler's later DDIM steps see them, for a ``share`` of the windows.
-
-    At runtime only the first denoiser call (tau = T - 1) sees pure noise; every later call sees x_tau built
-    from the model's own estimate x0_hat, which carries its errors, while training noises the true x0. A
-    denoiser trained only on the latter trusts x_tau at small tau and carries the first estimate's errors
-    forward (egomdm-v6, 100 held-out clips: MPJPE 3.78 after the first call, 3.84 after the fifth). So these
-    windows get x_t = sqrt(ab_t) x0_hat + sqrt(1 - ab_t) eps_hat, the DDIM step from x_{T-1} = eps to t, with
-    x0_hat the model's own (gradient-free) first estimate; the target stays the data, so the later calls
-    learn to correct the first one. At t = T - 1 this is eps itself, as before.
-    """
-    chosen = torch.rand(x_t.shape[0], device=x_t.device) < share
-    if not bool(chosen.any()):
-        return x_t
-    top = torch.full(t.shape + (1,), float(T - 1), dtype=x_t.dtype, device=x_t.device)
-    with torch.no_grad():
-        x0_hat = model.denoise(eps, top, ctx)
-        own = ddim_step(eps, x0_hat, schedule.alphabar[T - 1], schedule.alphabar[t].unsqueeze(-1))
-    return torch.where(chosen[:, None, None], own, x_t)
 
 
 # ---- evaluation --------------------------------------------------------------------------------------
@@ -493,17 +456,7 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
         if cfg.model.mode == "regression":
             pred = model.regress(ctx)
         else:
-            t = torch.randint(0, T, x0n.shape[:-1], device=dev)
-            if cfg.shared_t > 0:
-                # At runtime every frame is denoised at the same tau with its own noise; windows trained that
-                # way make the velocity term punish exactly the frame-to-frame noise leak that shows as jitter.
-                shared = torch.rand(t.shape[0], 1, device=dev) < cfg.shared_t
-                t = torch.where(shared, t[:, :1].expand_as(t), t)
-            t = sampler_timesteps(t, cfg.sampler_t, cfg.sampler_steps)
-            eps = torch.randn_like(x0n)
-            x_t = schedule.q_sample(x0n, t, eps)
-            if cfg.own_estimate > 0:
-                x_t = own_estimate_inputs(model, schedule, x_t, t, eps, ctx, cfg.own_estimate)
+            x_t, t = denoiser_inputs(model, schedule, x0n, ctx, cfg)
             pred = model.denoise(x_t, t.to(torch.float32).unsqueeze(-1), ctx)
         loss, main, vel = weighted_loss(pred, x0n, valid, w, cfg.loss.velocity)
         if cfg.loss.geometry > 0:
