@@ -12,7 +12,8 @@ head relative to the feet, which the HMD and the body height do show.
 Stance: both hips turned outward about the pelvis's forward axis by the same angle, the ankles turned back so
 each foot keeps its orientation, the floor re-levelled. Why: every training clip stands and walks with the
 feet under the hips (Bandai: walks, waves, raises; CMU: two dances), so a model trained on them never puts the
-feet apart; a wide stance lowers the head for the body's height, which the HMD and the body scale show.
+feet apart; a wide stance lowers the head for the body's height, which the HMD and the body scale show. But
+so does a stoop, and a model trained with both confused them: off by default (STANCE_PROBABILITY).
 """
 from __future__ import annotations
 
@@ -41,7 +42,9 @@ _SPINE = (3, 6, 9)
 _NECK_HEAD = (12, 15)
 _LATERAL = np.array([1.0, 0.0, 0.0])  # +X of the parent frame: a positive angle bends towards +Z (forward)
 
-STANCE_PROBABILITY = 0.5           # share of scaled variants that also get a wider stance
+# Off: tried in a dataset-v3 cache at 0.5, it taught the model to read a low HMD as a wide stance, and the
+# stooped held-out `elderly` got one (LPE 5.16 -> 9.71 cm) while `martial` did not gain (Training~/README.md).
+STANCE_PROBABILITY = 0.0           # share of scaled variants that also get a wider stance
 STANCE_RANGE = (0.0, 20.0)         # degrees each hip turns outward: 20 puts the ankles about 0.8 m apart
 _FORWARD = np.array([0.0, 0.0, 1.0])  # +Z of the pelvis frame; a positive angle swings a leg towards +X
 _HIP_KNEE_ANKLE = ((1, 4, 7, -1.0), (2, 5, 8, 1.0))  # left leg outward is -X, right is +X
@@ -109,10 +112,10 @@ def widen_stance(motion: Motion, degrees: float) -> Motion:
 
 def augment(motion: Motion, rng: np.random.Generator) -> Motion:
     """A scaled body; with probability POSTURE_PROBABILITY a bent spine (angle uniform in SPINE_BEND_RANGE);
-    with probability STANCE_PROBABILITY a wider stance (angle uniform in STANCE_RANGE)."""
+    with probability STANCE_PROBABILITY (0: off) a wider stance (angle uniform in STANCE_RANGE)."""
     out = apply_body(motion, random_body(motion.offsets, rng))
     if rng.random() < POSTURE_PROBABILITY:
         out = bend_spine(out, rng.uniform(*SPINE_BEND_RANGE))
-    if rng.random() < STANCE_PROBABILITY:
+    if STANCE_PROBABILITY > 0 and rng.random() < STANCE_PROBABILITY:  # off draws nothing: dataset-v2 as built
         out = widen_stance(out, rng.uniform(*STANCE_RANGE))
     return out

@@ -152,7 +152,7 @@ def test_spine_bend_stoops_the_torso_and_keeps_the_gaze_and_legs():
     assert 70 < bent < 130
 
 
-def test_wider_stance_moves_the_ankles_apart_by_the_closed_form_and_keeps_the_feet_and_torso():
+def test_wider_stance_moves_the_ankles_apart_by_the_closed_form_and_keeps_the_feet_and_torso(monkeypatch):
     offsets = body.default_offsets()
     still = R.identity((4, 22))
     m = retarget.Motion(offsets, still, retarget.level_floor(offsets, still, np.tile([0.0, 0.9, 0.0], (4, 1))), 60.0)
@@ -181,6 +181,10 @@ def test_wider_stance_moves_the_ankles_apart_by_the_closed_form_and_keeps_the_fe
     wide1 = R.rotate(R.conj(g1[:, 0]), p1[:, 8] - p1[:, 7])[:, 0]
     assert np.all(wide1 - wide0 > 0.3)
     assert abs(p1[..., 1].min()) < 1e-9
-    # augment() widens about half of the variants: the ankles' local rotations change only then
-    widened = sum(not np.array_equal(augment.augment(m, rs).local_rot[:, 7], m.local_rot[:, 7]) for _ in range(200))
-    assert 70 < widened < 130
+    # off by default (it hurt the held-out styles): augment() then never touches the ankles; on, it widens
+    # about that share of the variants
+    def widened():
+        return sum(not np.array_equal(augment.augment(m, rs).local_rot[:, 7], m.local_rot[:, 7]) for _ in range(200))
+    assert augment.STANCE_PROBABILITY == 0.0 and widened() == 0
+    monkeypatch.setattr(augment, "STANCE_PROBABILITY", 0.5)
+    assert 70 < widened() < 130
