@@ -57,10 +57,10 @@ class TrainConfig:
     shared_t: float = 1.0            # share of windows whose frames all get one diffusion step (as at runtime)
     cond_noise: float = 0.01         # device-signal noise, in units of each signal's std (training only)
     own_estimate: float = 0.0        # share of windows noised from the model's own first DDIM estimate, as the
-                                     #   sampler's later steps see it, instead of from the data (train.py); 0 = off
+                                     #   sampler's later steps see it, instead of from the data (noising.py); 0 = off
     sampler_t: float = 0.0           # share of windows trained at one of the diffusion steps the runtime sampler
     sampler_steps: int = 5           #   visits (ddim_taus(sampler_steps): 199, 399, ..., 999), the rest at any
-                                     #   of the T steps (train.py); 0 = off
+                                     #   of the T steps (noising.py); 0 = off
     mask_seed: int = 12345           # masking generator seed = f(mask_seed, epoch, window)
     speed_min: float = 1.0           # playback-speed augmentation (timewarp.py): each window's speed is
     speed_max: float = 1.0           #   log-uniform in [speed_min, speed_max]; 1, 1 = off
