@@ -84,7 +84,8 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
     ``styles``, when a dict, receives {K: {style: {frames, MPJPE, LPE, MPJPE_offset_free, LPE_offset_free}}}
     with an ``all`` entry: the error per motion style, and what is left of it once each clip's constant error
     (heading frame, ``metrics.clip_offset_free_terms``) is removed. ``calls`` scores the estimate after that
-    many of the K denoiser calls (``ddim_sample``) instead of the last."""
+    many of the K denoiser calls (``ddim_sample``) instead of the last. ``noise_refresh`` and ``calls`` configure
+    the default ``predict`` (``predict_sequence``); a ``predict`` passed in brings its own."""
     if predict is None:
         from functools import partial
         from .sampling import predict_sequence

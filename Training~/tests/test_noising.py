@@ -1,8 +1,9 @@
 """The denoiser's training inputs (noising.py), against the sampler they imitate."""
 import torch
 
+from egomdm_train.config import load_config, resolve_path
 from egomdm_train.diffusion import Schedule, ddim_sample, ddim_taus
-from egomdm_train.noising import own_estimate_inputs, sampler_timesteps
+from egomdm_train.noising import denoiser_inputs, own_estimate_inputs, sampler_timesteps
 
 torch.set_num_threads(1)
 
@@ -80,8 +81,6 @@ def test_sampler_timesteps_move_whole_windows_to_the_samplers_steps():
 
 
 def test_denoiser_inputs_follow_the_config():
-    from egomdm_train.config import load_config, resolve_path
-    from egomdm_train.noising import denoiser_inputs
     cfg = load_config(resolve_path("Training~/configs/tiny.json"), {"sampler_t": 1.0})
     g = torch.Generator().manual_seed(9)
     x0n = torch.randn((40, 6, 125), generator=g)

@@ -5,6 +5,8 @@ import pytest
 import torch
 
 from egomdm_train.config import load_config, resolve_path
+from egomdm_train.diffusion import Schedule
+from egomdm_train.noising import own_estimate_inputs
 from egomdm_train.train import (SPLIT_TRAIN, block_weights, build_model, epoch_windows, gather_batch,
                                 load_cache, mask_seed_for, synthetic_data, train, weighted_loss)
 from egomdm_train.sampling import load_checkpoint, load_model
@@ -25,7 +27,6 @@ def _fixed_batch_loss(model, data, cfg):
         x0n = model.normalise_x(torch.from_numpy(x))
         g = torch.Generator().manual_seed(0)
         t = torch.randint(0, 1000, x0n.shape[:-1], generator=g)
-        from egomdm_train.diffusion import Schedule
         xt = Schedule().q_sample(x0n, t, torch.randn(x0n.shape, generator=g))
         pred = model.denoise(xt, t.float().unsqueeze(-1), ctx)
         return float(weighted_loss(pred, x0n, torch.from_numpy(valid), block_weights(cfg), 0.0)[0])
@@ -182,8 +183,6 @@ def test_the_baseline_config_is_the_default_recipe_without_diffusion():
 
 
 def test_training_with_own_estimates_lowers_the_loss_and_keeps_no_graph_through_them(tmp_path):
-    from egomdm_train.diffusion import Schedule
-    from egomdm_train.noising import own_estimate_inputs
     data = synthetic_data(seed=6)
     cfg = _cfg(own_estimate=1.0)
     model = build_model(cfg, data)
