@@ -84,10 +84,26 @@ def decoded_points(x: torch.Tensor, offsets: torch.Tensor) -> torch.Tensor:
     return torch.stack(pts, dim=-2)
 
 
+LEG_POINTS = tuple(range(len(TORSO_POINTS) + len(ARM_TARGETS),
+                        len(TORSO_POINTS) + len(ARM_TARGETS) + len(LEG_TARGETS)))  # 13..16 in the points
+
+
+def point_weights(legs: float) -> torch.Tensor:
+    """[NUM_POINTS] weights of the points in the loss: 1 each, ``legs`` for the knees' and ankles' targets.
+    Not renormalised, so a heavier leg weight adds to the loss instead of taking weight from the torso."""
+    w = torch.ones(NUM_POINTS)
+    w[list(LEG_POINTS)] = legs
+    return w
+
+
 def geometry_loss(pred_x: torch.Tensor, target_x: torch.Tensor, offsets: torch.Tensor, valid: torch.Tensor,
-                  w_vel: float):
+                  w_vel: float, legs: float = 1.0):
     """Mean squared distance of ``decoded_points`` (units of ``SCALE_M``) over valid frames, plus ``w_vel``
-    times the same of their frame-to-frame steps. Returns (total, main, velocity)."""
+    times the same of their frame-to-frame steps; ``legs`` weighs the leg targets (``point_weights``).
+    Returns (total, main, velocity)."""
     p = decoded_points(pred_x, offsets) / SCALE_M
     g = decoded_points(target_x, offsets) / SCALE_M
-    return masked_mean_with_velocity(p, g, valid, lambda d2: d2.sum(-1).mean(-1), w_vel)
+    if legs == 1.0:  # the plain mean, so runs without the option stay bit-identical
+        return masked_mean_with_velocity(p, g, valid, lambda d2: d2.sum(-1).mean(-1), w_vel)
+    w = point_weights(legs).to(device=p.device, dtype=p.dtype)
+    return masked_mean_with_velocity(p, g, valid, lambda d2: (d2.sum(-1) * w).sum(-1) / NUM_POINTS, w_vel)

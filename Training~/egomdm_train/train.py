@@ -464,7 +464,8 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
             if mirrors is not None:
                 body = np.where(np.asarray(mirrors)[:, None, None], mirror.mirror_offsets(body), body)
             body = torch.from_numpy(np.ascontiguousarray(body, dtype=np.float32)).to(dev)
-            geo, _, _ = geometry_loss(model.denormalise_x(pred), x_w, body, valid, cfg.loss.velocity)
+            geo, _, _ = geometry_loss(model.denormalise_x(pred), x_w, body, valid, cfg.loss.velocity,
+                                      cfg.loss.geometry_legs)
             loss = loss + cfg.loss.geometry * geo
         lr = lr_at(cfg, step, lr_progress())
         for g in opt.param_groups:

@@ -1,4 +1,5 @@
 import numpy as np
+import pytest
 import torch
 
 from egomdm_train import body as B
@@ -77,3 +78,22 @@ def test_the_loss_has_gradients_for_the_blocks_it_reads():
     head = slice(S._ROT6D_START[15], S._ROT6D_START[15] + 6)
     for sl in (head, S.CONTACTS, S.TWIST, S.WRIST_IN_CTRL, S.END_ROT):
         assert np.all(g[sl] == 0)
+
+
+def test_the_leg_weight_scales_only_the_leg_targets():
+    o, pos, x, origin, yq, glob = _encoded(3, 12)
+    xt, body = torch.from_numpy(x)[None], torch.from_numpy(o)[None]
+    valid = torch.ones(1, len(x), dtype=torch.float64)
+    knee = x.copy()
+    s = S._REL_START[4]  # the left knee's pelvis-relative position: only its IK target (point 13) moves
+    knee[:, s] += 0.03
+    leg_1 = float(G.geometry_loss(torch.from_numpy(knee)[None], xt, body, valid, 0.0)[0])
+    leg_3 = float(G.geometry_loss(torch.from_numpy(knee)[None], xt, body, valid, 0.0, legs=3.0)[0])
+    # 3 cm in units of SCALE_M, squared, averaged over the NUM_POINTS points, for every frame
+    assert leg_1 == pytest.approx((0.03 / G.SCALE_M) ** 2 / G.NUM_POINTS, rel=1e-9)
+    assert leg_3 == pytest.approx(3.0 * leg_1, rel=1e-9)
+    elbow = x.copy()
+    elbow[:, S._REL_START[18]] += 0.03  # an arm target is not a leg point: the weight leaves it alone
+    arm = [float(G.geometry_loss(torch.from_numpy(elbow)[None], xt, body, valid, 0.0, legs=w)[0]) for w in (1, 3)]
+    assert arm[0] == pytest.approx(arm[1], rel=1e-12) and arm[0] > 0
+    assert G.LEG_POINTS == (13, 14, 15, 16)
