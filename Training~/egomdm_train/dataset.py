@@ -2,12 +2,16 @@
 
     python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v2.npz [--variants 3]
         [--amass DIR [--amass-up z|y] [--amass-heldout PATTERN ...]]
+    python3 -m egomdm_train.dataset build --out Training~/cache/heldout-bodies.npz --only heldout \
+        --heldout-heights 1.2 1.5 1.9        # the held-out clips on other bodies (evaluate --by-height)
 
 Arrays are concatenated over frames (all at 60 fps); ``clip_start``/``clip_len`` index them per clip entry
 (one entry per clip and body variant). ``cond`` is all-tracked and unmasked: masking is drawn at training
 time (``masking.py``). Splits: 0 train, 1 held-out (Bandai styles elderly and youthful, CMU martial: unseen
 styles), 2 random-val (about 5 % of the other clips, chosen per clip with a fixed seed: a sanity split from
-the training distribution). Only train clips get scaled body variants.
+the training distribution). Only train clips get random body variants (``augment.augment``); held-out clips
+can get the same motion on bodies of given heights, proportions kept (``--heldout-heights``), which measures
+how the model generalises across body scale on motions it has not seen.
 
 AMASS-style clips (``amass.py``; every ``*.npz`` below ``--amass DIR``, dataset ``amass``, named by their
 path below DIR without ``.npz``, style = first folder, action = the file's folder) are train or random-val
@@ -143,14 +147,21 @@ _FRAME_KEYS = ("cond", "x", "joints", "local_rot", "root", "devices")
 
 def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
           clips: Optional[Sequence[ClipSource]] = None, seed: int = 0, log=print,
-          amass_up: str = "z", amass_heldout: Sequence[str] = ()) -> Dict[str, object]:
+          amass_up: str = "z", amass_heldout: Sequence[str] = (), heldout_heights: Sequence[float] = (),
+          only_split: Optional[int] = None) -> Dict[str, object]:
     """``amass_up`` is the up axis of the AMASS-style clips among ``clips``; ``amass_heldout`` (the
-    patterns that chose their held-out split) is only recorded in the metadata."""
+    patterns that chose their held-out split) is only recorded in the metadata. ``heldout_heights`` adds, for
+    every held-out clip, its motion on the clip's own body uniformly scaled to each height (variants 1..n);
+    ``only_split`` keeps the clips of that split only."""
+    for h in heldout_heights:
+        if not (np.isfinite(h) and body.HEIGHT_MARGIN < h < 3.0):
+            raise ValueError(f"held-out body height {h} m is not a human height")
     clips = list(discover(data_root) if clips is None else clips)
     if not clips:
         raise SystemExit(f"no BVH clips under {data_root} and no AMASS clips")
     amass.world_to_unity(amass_up)  # a wrong axis fails here, not once per clip
     splits = assign_splits(clips, seed)
+    used = int(np.sum(splits == only_split)) if only_split is not None else len(clips)
     skeletons: Dict[str, SkeletonMap] = {}
     references = {}
     frames: Dict[str, List[np.ndarray]] = {k: [] for k in _FRAME_KEYS}
@@ -160,6 +171,8 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
     failed = []
     t0 = time.time()
     for i, c in enumerate(clips):
+        if only_split is not None and splits[i] != only_split:
+            continue
         if c.dataset not in skeletons:
             skel = load_skeleton_map(c.dataset)
             skeletons[c.dataset] = skel
@@ -184,11 +197,17 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
         if not segments:
             failed.append(f"{c.name}: no glitch-free piece of {MIN_SEGMENT} frames")
             continue
-        n_var = variants if splits[i] == SPLIT_TRAIN else 0
+        held = splits[i] == SPLIT_HELDOUT
+        n_var = variants if splits[i] == SPLIT_TRAIN else len(heldout_heights) if held else 0
         rng = np.random.default_rng([seed, _name_key(c.dataset + "/" + c.name), 1])
         for si, v in ((si, v) for si in range(len(segments)) for v in range(n_var + 1)):
             seg = segments[si]
-            m = seg if v == 0 else augment.augment(seg, rng)
+            if v == 0:
+                m = seg
+            elif held:
+                m = augment.apply_body(seg, augment.scaled_offsets(seg.offsets, heldout_heights[v - 1], {}))
+            else:
+                m = augment.augment(seg, rng)
             arr = clip_arrays(m)
             for k in _FRAME_KEYS:
                 frames[k].append(arr[k])
@@ -222,7 +241,8 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
                         "original_minutes": float(len_arr[orig].sum() / 60.0 / 60.0)}
     info = {
         "format": "egomdm-dataset", "version": FORMAT_VERSION, "fps": retarget.TARGET_FPS, "variants": variants,
-        "seed": seed, "frames": total, "clips": len(clips), "failed": failed, "splits": stats,
+        "seed": seed, "frames": total, "clips": used, "failed": failed, "splits": stats,
+        "heldout_heights": [float(h) for h in heldout_heights], "only_split": only_split,
         "split_codes": {"train": 0, "heldout": 1, "random-val": 2},
         "heldout_styles": {k: list(v) for k, v in HELDOUT_STYLES.items()},
         "augmentation": {"height_range": list(augment.HEIGHT_RANGE), "group_range": list(augment.GROUP_RANGE),
@@ -256,7 +276,7 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
     tmp = out + ".tmp.npz"  # numpy appends .npz to names without it
     np.savez(tmp, **arrays)
     os.replace(tmp, out)
-    log(f"[dataset] wrote {out}: {total} frames, {len(meta['len'])} entries from {len(clips)} clips, "
+    log(f"[dataset] wrote {out}: {total} frames, {len(meta['len'])} entries from {used} clips, "
         f"{info['build_seconds']:.0f} s", flush=True)
     for label, s in stats.items():
         log(f"[dataset]   {label}: {s['entries']} entries, {s['frames']} frames, {s['minutes']:.1f} min "
@@ -289,6 +309,10 @@ def main(argv=None) -> int:
                    help="up axis of the AMASS files' right-handed world (AMASS: z)")
     b.add_argument("--amass-heldout", metavar="PATTERN", action="append", default=[],
                    help="glob on the path below DIR marking held-out clips (repeatable)")
+    b.add_argument("--heldout-heights", metavar="M", type=float, nargs="+", default=[],
+                   help="also each held-out clip on its body scaled to these heights in metres (proportions kept)")
+    b.add_argument("--only", choices=("train", "heldout", "random-val"), default=None,
+                   help="keep the clips of one split only (e.g. a small held-out cache for --heldout-heights)")
     args = ap.parse_args(argv)
     clips = discover(args.data_root)
     extra = discover_amass(args.amass, args.amass_heldout) if args.amass else []
@@ -296,8 +320,10 @@ def main(argv=None) -> int:
         raise SystemExit(f"no *.npz below {args.amass}")
     if args.limit > 0:
         clips, extra = clips[:args.limit], extra[:args.limit]
+    only = {"train": SPLIT_TRAIN, "heldout": SPLIT_HELDOUT, "random-val": SPLIT_RANDOM_VAL}.get(args.only)
     build(args.out, variants=args.variants, data_root=args.data_root, clips=clips + extra, seed=args.seed,
-          amass_up=args.amass_up, amass_heldout=args.amass_heldout)
+          amass_up=args.amass_up, amass_heldout=args.amass_heldout, heldout_heights=args.heldout_heights,
+          only_split=only)
     return 0
 
 

@@ -78,12 +78,13 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
                    seed: int = 12345, predict: Optional[PredictFn] = None, diversity_samples: int = 0,
                    ik_settings: Optional[S.IkSettings] = None, log=None,
                    noise_refresh: float = 0.0, styles: Optional[dict] = None,
-                   calls: Optional[int] = None) -> Dict[int, Dict[str, float]]:
+                   calls: Optional[int] = None, group_by: str = "style") -> Dict[int, Dict[str, float]]:
     """{K: metrics} over ``clips``; K = 0 for a regression model (one call, no steps).
 
     ``styles``, when a dict, receives {K: {style: {frames, MPJPE, LPE, MPJPE_offset_free, LPE_offset_free}}}
     with an ``all`` entry: the error per motion style, and what is left of it once each clip's constant error
-    (heading frame, ``metrics.clip_offset_free_terms``) is removed. ``calls`` scores the estimate after that
+    (heading frame, ``metrics.clip_offset_free_terms``) is removed; ``group_by`` "height" groups by body
+    instead (``body_group``). ``calls`` scores the estimate after that
     many of the K denoiser calls (``ddim_sample``) instead of the last. ``noise_refresh`` and ``calls`` configure
     the default ``predict`` (``predict_sequence``); a ``predict`` passed in brings its own."""
     if predict is None:
@@ -94,6 +95,8 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
     steps = [0] if _is_regression(model) else [int(k) for k in steps]
     acc = {k: M.MetricAccumulator() for k in steps}
     style_sums = {k: {} for k in steps} if styles is not None else None
+    if group_by not in ("style", "height"):
+        raise ValueError(f"group_by must be 'style' or 'height', got {group_by!r}")
     style_names = data.get("clip_style")
     t0 = time.time()
     frames = 0
@@ -107,7 +110,10 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
         mask = clip_mask(n, masking, clip_seed)
         cond_m = apply_mask(cond, mask)
         if styles is not None:
-            style = str(style_names[c]) if style_names is not None else "-"
+            if group_by == "height":
+                style = body_group(data, c)
+            else:
+                style = str(style_names[c]) if style_names is not None else "-"
             _, _, heading = C.frame_from_hmd(dev[:, 0, :3], R.normalize(dev[:, 0, 3:]))  # the same for every K
         for k in steps:
             x0 = predict(model, cond_m, k if k > 0 else None, clip_seed)
@@ -130,6 +136,15 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
                                                       for name, (total, count) in terms.items()}}
                          for st, (frames_of, terms) in per.items()}
     return {k: a.result() for k, a in acc.items()}
+
+
+def body_group(data: Dict[str, np.ndarray], c: int) -> str:
+    """"original" for a clip on its own body (variant 0), else the height of the body it was scaled to
+    (``dataset build --heldout-heights``), e.g. "1.20 m"."""
+    variant = data.get("clip_variant")
+    if variant is None or int(variant[c]) == 0:
+        return "original"
+    return f"{float(data['clip_height'][c]):.2f} m"
 
 
 def _add_style_terms(sums: dict, keys, pred, gt, heading) -> None:
@@ -167,9 +182,14 @@ def markdown_table(rows: Sequence[dict], masking: str) -> str:
 def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps: Sequence[int], masking: str,
         max_clips: Optional[int] = None, seed: int = 12345, predict: Optional[PredictFn] = None,
         diversity_samples: int = 0, log=None, reference: bool = True, noise_refresh: float = 0.0,
-        by_style: bool = False, ik_settings: Optional[S.IkSettings] = None, calls: Optional[int] = None) -> dict:
+        by_style: bool = False, ik_settings: Optional[S.IkSettings] = None, calls: Optional[int] = None,
+        by_height: bool = False) -> dict:
     """models: [(label, model)]. Returns the JSON-able report (rows, table, split, clips, frames; with
-    ``by_style`` also style_rows and style_table). ``ik_settings`` None: the runtime's defaults."""
+    ``by_style`` also style_rows and style_table, with ``by_height`` the same grouped by body, ``body_group``).
+    ``ik_settings`` None: the runtime's defaults."""
+    if by_style and by_height:
+        raise ValueError("group by style or by height, not both")
+    group_by = "height" if by_height else "style"
     clips = clip_indices(data, split, max_clips)
     if not clips:
         raise ValueError(f"split {split!r} has no clips in this cache")
@@ -185,9 +205,10 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
         rows.append({"model": "ground-truth", "steps": -1, "metrics": {c: float(v) for c, v in ref.result().items()}})
     style_rows = []
     for label, model in models:
-        styles = {} if by_style else None
+        styles = {} if by_style or by_height else None
         res = evaluate_model(model, data, clips, steps, masking, seed, predict, diversity_samples, log=log,
-                             ik_settings=ik_settings, noise_refresh=noise_refresh, styles=styles, calls=calls)
+                             ik_settings=ik_settings, noise_refresh=noise_refresh, styles=styles, calls=calls,
+                             group_by=group_by)
         for k, m in res.items():
             rows.append({"model": label, "steps": k, "metrics": {c: float(v) for c, v in m.items()}})
         for k, per in (styles or {}).items():
@@ -199,14 +220,14 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
     report = {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
               "noise_refresh": noise_refresh, "foot_plant_weight": plant, "calls": calls,
               "rows": rows, "table": markdown_table(rows, masking)}
-    if by_style:
+    if by_style or by_height:
         report["style_rows"] = style_rows
-        report["style_table"] = style_table(style_rows)
+        report["style_table"] = style_table(style_rows, "body" if by_height else "style")
     return report
 
 
-def style_table(rows: Sequence[dict]) -> str:
-    lines = ["| Model | K | style | frames | MPJPE | LPE | MPJPE, clip offset removed | LPE, clip offset removed |",
+def style_table(rows: Sequence[dict], group: str = "style") -> str:
+    lines = [f"| Model | K | {group} | frames | MPJPE | LPE | MPJPE, clip offset removed | LPE, clip offset removed |",
              "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         k = {0: "reg"}.get(r["steps"], str(r["steps"]))
@@ -230,6 +251,8 @@ def main(argv=None) -> int:
     ap.add_argument("--diversity", type=int, default=0, help="samples per input for Diversity (seed: 16); 0 = off")
     ap.add_argument("--noise-refresh", type=float, default=0.0,
                     help="share of the DDIM noise redrawn per frame: 0 one coherent draw (default), 1 independent")
+    ap.add_argument("--by-height", action="store_true",
+                    help="also MPJPE/LPE per body: original or scaled height (a cache built with --heldout-heights)")
     ap.add_argument("--by-style", action="store_true",
                     help="also a table per motion style, with the error left once each clip's constant offset is removed")
     ap.add_argument("--foot-plant", type=float, default=S.FOOT_PLANT_DEFAULT_WEIGHT,
@@ -238,6 +261,8 @@ def main(argv=None) -> int:
                     help="score the estimate after this many of the K denoiser calls (a diagnostic); default all")
     ap.add_argument("--json", default=None)
     a = ap.parse_args(argv)
+    if a.by_style and a.by_height:
+        ap.error("--by-style and --by-height group the same table: choose one")
     if a.calls is not None and not 1 <= a.calls <= min(a.steps):
         ap.error(f"--calls must be in 1..{min(a.steps)} (the smallest --steps), got {a.calls}")
 
@@ -254,12 +279,13 @@ def main(argv=None) -> int:
             m.eval()
     report = run(models, data, a.split, a.steps, a.masking, a.max_clips, a.seed, diversity_samples=a.diversity,
                  log=lambda s: print(s, file=sys.stderr, flush=True), noise_refresh=a.noise_refresh,
-                 by_style=a.by_style, ik_settings=S.IkSettings(foot_plant_weight=a.foot_plant), calls=a.calls)
+                 by_style=a.by_style, ik_settings=S.IkSettings(foot_plant_weight=a.foot_plant), calls=a.calls,
+                 by_height=a.by_height)
     print(f"split {report['split']}, masking {report['masking']}, {report['clips']} clips, "
           f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min), foot plant {report['foot_plant_weight']}"
           + (f", scored after denoiser call {a.calls}" if a.calls else "") + "\n")
     print(report["table"])
-    if a.by_style:
+    if a.by_style or a.by_height:
         print("\n" + report["style_table"])
     if a.json:
         with open(a.json, "w", encoding="utf-8") as f:

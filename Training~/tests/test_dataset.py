@@ -99,3 +99,31 @@ def test_cli_smoke(tmp_path):
                         "--limit", "2"], cwd=root, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert "train" in r.stdout and out.exists()
+
+
+def test_heldout_heights_put_the_same_motion_on_scaled_bodies(tmp_path):
+    if not os.path.isdir(DATA):
+        pytest.skip("mocap not unpacked")
+    clips = [c for c in dataset.discover(DATA) if c.name in WANTED[:2]]  # one train clip, one held-out clip
+    out = str(tmp_path / "bodies.npz")
+    dataset.build(out, variants=2, data_root=DATA, clips=clips, log=lambda *a, **k: None,
+                  heldout_heights=(1.2, 1.9), only_split=dataset.SPLIT_HELDOUT)
+    d = dataset.load(out)
+    assert list(d["clip_name"]) == ["dataset-2_walk_youthful_001"] * 3  # the train clip is left out
+    assert list(d["clip_variant"]) == [0, 1, 2] and np.all(d["clip_split"] == dataset.SPLIT_HELDOUT)
+    np.testing.assert_allclose(d["clip_height"][1:], [1.2, 1.9], atol=1e-5)
+    assert d["meta"]["heldout_heights"] == [1.2, 1.9] and d["meta"]["only_split"] == dataset.SPLIT_HELDOUT
+    assert d["meta"]["clips"] == 1
+    s, n = d["clip_start"], d["clip_len"]
+    joints0 = d["joints"][s[0]:s[0] + n[0]].astype(np.float64)
+    for v in (1, 2):
+        k = body.height(d["clip_body"][v].astype(np.float64)) / body.height(d["clip_body"][0].astype(np.float64))
+        k_span = (d["clip_height"][v] - body.HEIGHT_MARGIN) / (d["clip_height"][0] - body.HEIGHT_MARGIN)
+        assert k == pytest.approx(float(d["clip_height"][v] / d["clip_height"][0]), rel=1e-5)
+        # proportions kept: every bone is scaled alike, the rotations are the original's, and with the floor
+        # re-levelled the whole motion is the original scaled about the floor origin (closed form)
+        np.testing.assert_allclose(d["clip_body"][v], k_span * d["clip_body"][0], atol=1e-5)
+        np.testing.assert_array_equal(d["local_rot"][s[v]:s[v] + n[v]], d["local_rot"][s[0]:s[0] + n[0]])
+        np.testing.assert_allclose(d["joints"][s[v]:s[v] + n[v]], k_span * joints0, atol=2e-4)
+    with pytest.raises(ValueError, match="human height"):
+        dataset.build(out, data_root=DATA, clips=clips, heldout_heights=(0.05,), log=lambda *a, **k: None)

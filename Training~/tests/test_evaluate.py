@@ -182,3 +182,26 @@ def test_by_style_splits_the_error_and_removes_each_clips_offset(data):
     assert rows["all"]["MPJPE"] == pytest.approx(main["MPJPE"]) and rows["all"]["LPE"] == pytest.approx(main["LPE"])
     assert "| o | 5 | fast | 40 |" in rep["style_table"]
     assert "style_rows" not in E.run([("o", model)], d, "heldout", [5], "none", predict=oracle_predict)
+
+
+def test_by_height_groups_clips_by_the_body_they_were_scaled_to(data):
+    d = dict(data)
+    d["clip_variant"] = np.array([0, 0, 1])
+    d["clip_height"] = np.array([1.75, 1.75, 1.2], dtype=np.float32)
+    model = OracleModel(d)
+
+    def shifted(m, cond, steps, seed):  # an error on the scaled clip only (40 frames)
+        x = oracle_predict(m, cond, steps, seed)
+        if len(x) == 40:
+            x[:, S.PELVIS_POS.start] += 0.03
+        return x
+    rep = E.run([("o", model)], d, "heldout", [5], "none", predict=shifted, by_height=True,
+                ik_settings=S.IkSettings(foot_plant_weight=0.0))
+    rows = {r["style"]: r["metrics"] for r in rep["style_rows"]}
+    assert sorted(rows) == ["1.20 m", "all", "original"]
+    assert (rows["original"]["frames"], rows["1.20 m"]["frames"]) == (50, 40)
+    assert rows["original"]["MPJPE"] < 1e-3 and rows["1.20 m"]["LPE"] > 1.5
+    assert rep["style_table"].startswith("| Model | K | body |") and "| o | 5 | 1.20 m | 40 |" in rep["style_table"]
+    assert [E.body_group(d, c) for c in range(3)] == ["original", "original", "1.20 m"]
+    with pytest.raises(ValueError):
+        E.run([("o", model)], d, "heldout", [5], "none", predict=shifted, by_height=True, by_style=True)
