@@ -35,7 +35,7 @@ PredictFn = Callable[[object, np.ndarray, int, int], np.ndarray]
 
 
 EVAL_KEYS = ("cond", "joints", "devices", "clip_start", "clip_len", "clip_split", "clip_body", "clip_name",
-             "clip_style")
+             "clip_style", "clip_variant", "clip_height")
 STYLE_COLUMNS = ("frames", "MPJPE", "LPE", "MPJPE_offset_free", "LPE_offset_free")
 
 
@@ -141,8 +141,10 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
 def body_group(data: Dict[str, np.ndarray], c: int) -> str:
     """"original" for a clip on its own body (variant 0), else the height of the body it was scaled to
     (``dataset build --heldout-heights``), e.g. "1.20 m"."""
-    variant = data.get("clip_variant")
-    if variant is None or int(variant[c]) == 0:
+    variant, height = data.get("clip_variant"), data.get("clip_height")
+    if variant is None or height is None:
+        raise ValueError("grouping by body needs the cache's clip_variant and clip_height (dataset build)")
+    if int(variant[c]) == 0:
         return "original"
     return f"{float(data['clip_height'][c]):.2f} m"
 

@@ -205,3 +205,18 @@ def test_by_height_groups_clips_by_the_body_they_were_scaled_to(data):
     assert [E.body_group(d, c) for c in range(3)] == ["original", "original", "1.20 m"]
     with pytest.raises(ValueError):
         E.run([("o", model)], d, "heldout", [5], "none", predict=shifted, by_height=True, by_style=True)
+
+
+def test_the_arrays_evaluation_loads_include_what_grouping_by_body_reads(data, tmp_path):
+    d = dict(data)
+    d["clip_variant"] = np.array([0, 0, 1])
+    d["clip_height"] = np.array([1.75, 1.75, 1.2], dtype=np.float32)
+    d["x"] = data["x"]  # the cache's big arrays stay on disk
+    path = str(tmp_path / "cache.npz")
+    np.savez(path, **d)
+    loaded = E.load_eval_arrays(path)
+    assert "x" not in loaded
+    assert [E.body_group(loaded, c) for c in range(3)] == ["original", "original", "1.20 m"]
+    del loaded["clip_height"]
+    with pytest.raises(ValueError, match="clip_height"):
+        E.body_group(loaded, 2)
