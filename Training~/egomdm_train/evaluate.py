@@ -146,7 +146,7 @@ def body_group(data: Dict[str, np.ndarray], c: int) -> str:
         raise ValueError("grouping by body needs the cache's clip_variant and clip_height (dataset build)")
     if int(variant[c]) == 0:
         return "original"
-    return f"{float(data['clip_height'][c]):.2f} m"
+    return f"{float(height[c]):.2f} m"
 
 
 def _add_style_terms(sums: dict, keys, pred, gt, heading) -> None:
