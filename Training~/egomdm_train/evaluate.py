@@ -23,6 +23,7 @@ from typing import Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
+from . import body as B
 from . import canonical as C
 from . import metrics as M
 from . import rotations as R
@@ -78,13 +79,14 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
                    seed: int = 12345, predict: Optional[PredictFn] = None, diversity_samples: int = 0,
                    ik_settings: Optional[S.IkSettings] = None, log=None,
                    noise_refresh: float = 0.0, styles: Optional[dict] = None,
-                   calls: Optional[int] = None, group_by: str = "style") -> Dict[int, Dict[str, float]]:
+                   calls: Optional[int] = None, group_by: str = "style",
+                   joints: Optional[dict] = None) -> Dict[int, Dict[str, float]]:
     """{K: metrics} over ``clips``; K = 0 for a regression model (one call, no steps).
 
     ``styles``, when a dict, receives {K: {style: {frames, MPJPE, LPE, MPJPE_offset_free, LPE_offset_free}}}
     with an ``all`` entry: the error per motion style, and what is left of it once each clip's constant error
     (heading frame, ``metrics.clip_offset_free_terms``) is removed; ``group_by`` "height" groups by body
-    instead (``body_group``). ``calls`` scores the estimate after that
+    instead (``body_group``). ``joints``, when a dict, receives {K: ``MetricAccumulator.per_joint``}. ``calls`` scores the estimate after that
     many of the K denoiser calls (``ddim_sample``) instead of the last. ``noise_refresh`` and ``calls`` configure
     the default ``predict`` (``predict_sequence``); a ``predict`` passed in brings its own."""
     if predict is None:
@@ -135,6 +137,8 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
             styles[k] = {st: {"frames": frames_of, **{name: total / count if count else float("nan")
                                                       for name, (total, count) in terms.items()}}
                          for st, (frames_of, terms) in per.items()}
+    if joints is not None:
+        joints.update({k: a.per_joint() for k, a in acc.items()})
     return {k: a.result() for k, a in acc.items()}
 
 
@@ -185,9 +189,10 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
         max_clips: Optional[int] = None, seed: int = 12345, predict: Optional[PredictFn] = None,
         diversity_samples: int = 0, log=None, reference: bool = True, noise_refresh: float = 0.0,
         by_style: bool = False, ik_settings: Optional[S.IkSettings] = None, calls: Optional[int] = None,
-        by_height: bool = False) -> dict:
+        by_height: bool = False, per_joint: bool = False) -> dict:
     """models: [(label, model)]. Returns the JSON-able report (rows, table, split, clips, frames; with
-    ``by_style`` also style_rows and style_table, with ``by_height`` the same grouped by body, ``body_group``).
+    ``by_style`` also style_rows and style_table, with ``by_height`` the same grouped by body, ``body_group``;
+    with ``per_joint`` joint_rows and joint_table, each joint's PE and Jitter).
     ``ik_settings`` None: the runtime's defaults."""
     if by_style and by_height:
         raise ValueError("group by style or by height, not both")
@@ -205,14 +210,17 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
             gt = np.asarray(data["joints"][s:s + n], dtype=np.float64)
             ref.add(gt, gt)
         rows.append({"model": "ground-truth", "steps": -1, "metrics": {c: float(v) for c, v in ref.result().items()}})
-    style_rows = []
+    style_rows, joint_rows = [], []
     for label, model in models:
         styles = {} if by_style or by_height else None
+        joints = {} if per_joint else None
         res = evaluate_model(model, data, clips, steps, masking, seed, predict, diversity_samples, log=log,
                              ik_settings=ik_settings, noise_refresh=noise_refresh, styles=styles, calls=calls,
-                             group_by=group_by)
+                             group_by=group_by, joints=joints)
         for k, m in res.items():
             rows.append({"model": label, "steps": k, "metrics": {c: float(v) for c, v in m.items()}})
+        for k, per in (joints or {}).items():
+            joint_rows.append({"model": label, "steps": k, **{name: [float(v) for v in per[name]] for name in per}})
         for k, per in (styles or {}).items():
             for st in sorted(per, key=lambda name: (name == "all", name)):
                 style_rows.append({"model": label, "steps": k, "style": st,
@@ -225,7 +233,23 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
     if by_style or by_height:
         report["style_rows"] = style_rows
         report["style_table"] = style_table(style_rows, "body" if by_height else "style")
+    if per_joint:
+        report["joint_rows"] = joint_rows
+        report["joint_table"] = joint_table(joint_rows)
     return report
+
+
+def joint_table(rows: Sequence[dict]) -> str:
+    """One line per joint (Mecanim bone names), PE (cm) and Jitter (10^2 m/s^3) for each model row."""
+    heads = []
+    for r in rows:
+        k = {0: "reg"}.get(r["steps"], str(r["steps"]))
+        heads.append(f"{r['model']} K={k}")
+    lines = ["| joint | " + " | ".join(f"{h} PE | {h} Jitter" for h in heads) + " |",
+             "|---|" + "---|---|" * len(rows)]
+    for j, name in enumerate(B.HUMANOID_BONES):
+        lines.append(f"| {name} | " + " | ".join(f"{_fmt(r['PE'][j])} | {_fmt(r['Jitter'][j])}" for r in rows) + " |")
+    return "\n".join(lines)
 
 
 def style_table(rows: Sequence[dict], group: str = "style") -> str:
@@ -255,6 +279,7 @@ def main(argv=None) -> int:
                     help="share of the DDIM noise redrawn per frame: 0 one coherent draw (default), 1 independent")
     ap.add_argument("--by-height", action="store_true",
                     help="also MPJPE/LPE per body: original or scaled height (a cache built with --heldout-heights)")
+    ap.add_argument("--per-joint", action="store_true", help="also each joint's PE and Jitter (where they sit)")
     ap.add_argument("--by-style", action="store_true",
                     help="also a table per motion style, with the error left once each clip's constant offset is removed")
     ap.add_argument("--foot-plant", type=float, default=S.FOOT_PLANT_DEFAULT_WEIGHT,
@@ -282,13 +307,15 @@ def main(argv=None) -> int:
     report = run(models, data, a.split, a.steps, a.masking, a.max_clips, a.seed, diversity_samples=a.diversity,
                  log=lambda s: print(s, file=sys.stderr, flush=True), noise_refresh=a.noise_refresh,
                  by_style=a.by_style, ik_settings=S.IkSettings(foot_plant_weight=a.foot_plant), calls=a.calls,
-                 by_height=a.by_height)
+                 by_height=a.by_height, per_joint=a.per_joint)
     print(f"split {report['split']}, masking {report['masking']}, {report['clips']} clips, "
           f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min), foot plant {report['foot_plant_weight']}"
           + (f", scored after denoiser call {a.calls}" if a.calls else "") + "\n")
     print(report["table"])
     if a.by_style or a.by_height:
         print("\n" + report["style_table"])
+    if a.per_joint:
+        print("\n" + report["joint_table"])
     if a.json:
         with open(a.json, "w", encoding="utf-8") as f:
             json.dump(report, f, indent=1)

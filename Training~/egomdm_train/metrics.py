@@ -16,6 +16,9 @@ Definitions (``p`` prediction, ``g`` ground truth, ``dt = 1/60``):
   frames of ``|p_i - p_j|``, cm.
 - HPE-masked: mean over (hand, frame) pairs where that hand's controller position is masked of ``|p - g|``
   of the hand joint (20 left, 21 right), cm; NaN when nothing was masked.
+
+``MetricAccumulator.per_joint`` also gives the PE and the Jitter of each joint alone (a diagnostic: where a
+model's error or roughness sits); their means over the 22 joints are MPJPE and Jitter.
 """
 from __future__ import annotations
 
@@ -49,12 +52,12 @@ def _mpjve_terms(pred, gt):
     return d.sum() * CM, d.size
 
 
-def _jitter_terms(pred):
+def _jitter_per_term(pred):
+    """[n-3, joints] third-difference magnitudes in 10^2 m/s^3 (empty for fewer than 4 frames)."""
     if len(pred) < 4:
-        return 0.0, 0
+        return np.zeros((0,) + pred.shape[1:-1])
     j3 = pred[3:] - 3.0 * pred[2:-1] + 3.0 * pred[1:-2] - pred[:-3]
-    d = np.linalg.norm(j3, axis=-1) * FPS ** 3 / 100.0
-    return d.sum(), d.size
+    return np.linalg.norm(j3, axis=-1) * FPS ** 3 / 100.0
 
 
 def _skate_terms(pred, gt):
@@ -120,6 +123,7 @@ class MetricAccumulator:
         self._cnt: Dict[str, int] = {}
         self._div = []
         self.skipped_frames = 0
+        self._joint = {"PE": [np.zeros(22), 0], "Jitter": [np.zeros(22), 0]}  # per-joint sums, frames
 
     def _put(self, key, s, c):
         self._sum[key] = self._sum.get(key, 0.0) + float(s)
@@ -140,7 +144,11 @@ class MetricAccumulator:
         for k, joints in GROUPS.items():
             self._put(k, *position_error_terms(pred, gt, list(joints)))
         self._put("MPJVE", *_mpjve_terms(pred, gt))
-        self._put("Jitter", *_jitter_terms(pred))
+        jit = _jitter_per_term(pred)
+        self._put("Jitter", jit.sum(), jit.size)
+        for key, terms in (("PE", np.linalg.norm(pred - gt, axis=-1) * CM), ("Jitter", jit)):
+            self._joint[key][0] += terms.sum(axis=0)
+            self._joint[key][1] += len(terms)
         self._put("Skate", *_skate_terms(pred, gt))
         pen, flo, c = _ground_terms(pred)
         self._put("Penetration", pen, c)
@@ -150,6 +158,10 @@ class MetricAccumulator:
     def add_diversity(self, samples):
         """One input's S samples [S, n, 22, 3]; the reported value is the mean over inputs."""
         self._div.append(diversity(samples))
+
+    def per_joint(self) -> Dict[str, np.ndarray]:
+        """{"PE": [22] cm, "Jitter": [22] 10^2 m/s^3}: each joint's mean over the frames added (NaN before any)."""
+        return {k: s / n if n else np.full(22, np.nan) for k, (s, n) in self._joint.items()}
 
     def result(self) -> Dict[str, float]:
         out = {}

@@ -220,3 +220,15 @@ def test_the_arrays_evaluation_loads_include_what_grouping_by_body_reads(data, t
     del loaded["clip_height"]
     with pytest.raises(ValueError, match="clip_height"):
         E.body_group(loaded, 2)
+
+
+def test_per_joint_reports_each_joints_error_beside_the_totals(data):
+    model = OracleModel(data)
+    rep = E.run([("o", model)], data, "heldout", [5], "none", predict=oracle_predict, per_joint=True)
+    (row,) = rep["joint_rows"]
+    main = rep["rows"][1]["metrics"]
+    assert row["model"] == "o" and row["steps"] == 5 and len(row["PE"]) == len(row["Jitter"]) == 22
+    assert np.mean(row["PE"]) == pytest.approx(main["MPJPE"]) and np.mean(row["Jitter"]) == pytest.approx(main["Jitter"])
+    assert rep["joint_table"].splitlines()[0] == "| joint | o K=5 PE | o K=5 Jitter |"
+    assert rep["joint_table"].splitlines()[2].startswith("| Hips | ")
+    assert "joint_rows" not in E.run([("o", model)], data, "heldout", [5], "none", predict=oracle_predict)

@@ -112,3 +112,24 @@ def test_clip_offset_free_error_removes_a_constant_offset_in_the_heading_frame_o
     alt[1::2, :, 0] -= 0.02
     s, c = M.clip_offset_free_terms(alt, gt, R.yaw(np.zeros(n)), joints=(3, 7))
     assert c == 2 * n and s / c == pytest.approx(2.0)
+
+
+def test_per_joint_pe_and_jitter_match_closed_forms_and_average_to_the_totals():
+    n = 40
+    t = np.arange(n) / M.FPS
+    gt = np.zeros((n, 22, 3))
+    pred = gt.copy()
+    pred[:, 5, 0] = 0.02                          # a constant 2 cm error on one joint
+    a = 3.0                                        # m/s^3: x = a t^3 / 6 has a third difference of a dt^3
+    pred[:, 9, 1] = a * t ** 3 / 6.0
+    acc = M.MetricAccumulator()
+    acc.add(pred[:20], gt[:20])
+    acc.add(pred[20:], gt[20:])                    # two clips: no derivative across the border
+    per = acc.per_joint()
+    assert per["PE"][5] == pytest.approx(2.0)
+    assert per["Jitter"][9] == pytest.approx(a / 100.0, rel=1e-6)
+    others = [j for j in range(22) if j not in (5, 9)]
+    assert np.all(per["Jitter"][others] == 0) and np.all(per["PE"][others] == 0)
+    res = acc.result()
+    assert per["PE"].mean() == pytest.approx(res["MPJPE"]) and per["Jitter"].mean() == pytest.approx(res["Jitter"])
+    assert np.all(np.isnan(M.MetricAccumulator().per_joint()["PE"]))
