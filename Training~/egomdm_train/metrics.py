@@ -141,12 +141,14 @@ class MetricAccumulator:
             for s, e in zip(edges[0::2], edges[1::2]):
                 self.add(pred[s:e], gt[s:e], None if masks is None else np.asarray(masks)[s:e])
             return
+        err = np.linalg.norm(pred - gt, axis=-1)  # [n, 22] m, once for every group and the per-joint PE
         for k, joints in GROUPS.items():
-            self._put(k, *position_error_terms(pred, gt, list(joints)))
+            d = err[:, list(joints)]
+            self._put(k, d.sum() * CM, d.size)  # = position_error_terms(pred, gt, joints)
         self._put("MPJVE", *_mpjve_terms(pred, gt))
         jit = _jitter_per_term(pred)
         self._put("Jitter", jit.sum(), jit.size)
-        for key, terms in (("PE", np.linalg.norm(pred - gt, axis=-1) * CM), ("Jitter", jit)):
+        for key, terms in (("PE", err * CM), ("Jitter", jit)):
             self._joint[key][0] += terms.sum(axis=0)
             self._joint[key][1] += len(terms)
         self._put("Skate", *_skate_terms(pred, gt))
