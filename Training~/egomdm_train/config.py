@@ -39,6 +39,7 @@ class LossConfig:
     velocity: float = 8.0            # frame-to-frame differences of the prediction vs ground truth
     geometry: float = 0.0            # decoded torso and IK-target points in metres (geometry.py); 0 = off
     geometry_legs: float = 1.0       # weight of the knees' and ankles' targets among those points (1 = as the rest)
+    jerk: float = 0.0                # third differences of the prediction vs ground truth (loss.py); 0 = off
 
 
 @dataclass

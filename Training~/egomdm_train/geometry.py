@@ -97,13 +97,15 @@ def point_weights(legs: float) -> torch.Tensor:
 
 
 def geometry_loss(pred_x: torch.Tensor, target_x: torch.Tensor, offsets: torch.Tensor, valid: torch.Tensor,
-                  w_vel: float, legs: float = 1.0):
+                  w_vel: float, legs: float = 1.0, w_jerk: float = 0.0):
     """Mean squared distance of ``decoded_points`` (units of ``SCALE_M``) over valid frames, plus ``w_vel``
-    times the same of their frame-to-frame steps; ``legs`` weighs the leg targets (``point_weights``).
+    times the same of their frame-to-frame steps and ``w_jerk`` times that of their third differences;
+    ``legs`` weighs the leg targets (``point_weights``).
     Returns (total, main, velocity)."""
     p = decoded_points(pred_x, offsets) / SCALE_M
     g = decoded_points(target_x, offsets) / SCALE_M
     if legs == 1.0:  # the plain mean, so runs without the option stay bit-identical
-        return masked_mean_with_velocity(p, g, valid, lambda d2: d2.sum(-1).mean(-1), w_vel)
+        return masked_mean_with_velocity(p, g, valid, lambda d2: d2.sum(-1).mean(-1), w_vel, w_jerk)
     w = point_weights(legs).to(device=p.device, dtype=p.dtype)
-    return masked_mean_with_velocity(p, g, valid, lambda d2: (d2.sum(-1) * w).sum(-1) / NUM_POINTS, w_vel)
+    return masked_mean_with_velocity(p, g, valid, lambda d2: (d2.sum(-1) * w).sum(-1) / NUM_POINTS, w_vel,
+                                     w_jerk)

@@ -201,9 +201,9 @@ def block_weights(cfg: TrainConfig) -> torch.Tensor:
 
 
 def weighted_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor, w: torch.Tensor,
-                  w_vel: float) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+                  w_vel: float, w_jerk: float = 0.0) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     wsum = w.sum()
-    return masked_mean_with_velocity(pred, target, valid, lambda d2: (d2 * w).sum(-1) / wsum, w_vel)
+    return masked_mean_with_velocity(pred, target, valid, lambda d2: (d2 * w).sum(-1) / wsum, w_vel, w_jerk)
 
 
 # ---- evaluation --------------------------------------------------------------------------------------
@@ -458,14 +458,14 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
         else:
             x_t, t = denoiser_inputs(model, schedule, x0n, ctx, cfg)
             pred = model.denoise(x_t, t.to(torch.float32).unsqueeze(-1), ctx)
-        loss, main, vel = weighted_loss(pred, x0n, valid, w, cfg.loss.velocity)
+        loss, main, vel = weighted_loss(pred, x0n, valid, w, cfg.loss.velocity, cfg.loss.jerk)
         if cfg.loss.geometry > 0:
             body = data.bodies(batch[:, 0])
             if mirrors is not None:
                 body = np.where(np.asarray(mirrors)[:, None, None], mirror.mirror_offsets(body), body)
             body = torch.from_numpy(np.ascontiguousarray(body, dtype=np.float32)).to(dev)
             geo, _, _ = geometry_loss(model.denormalise_x(pred), x_w, body, valid, cfg.loss.velocity,
-                                      cfg.loss.geometry_legs)
+                                      cfg.loss.geometry_legs, cfg.loss.jerk)
             loss = loss + cfg.loss.geometry * geo
         lr = lr_at(cfg, step, lr_progress())
         for g in opt.param_groups:

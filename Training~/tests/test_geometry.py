@@ -97,3 +97,15 @@ def test_the_leg_weight_scales_only_the_leg_targets():
     arm = [float(G.geometry_loss(torch.from_numpy(elbow)[None], xt, body, valid, 0.0, legs=w)[0]) for w in (1, 3)]
     assert arm[0] == pytest.approx(arm[1], rel=1e-12) and arm[0] > 0
     assert G.LEG_POINTS == (13, 14, 15, 16)
+
+
+def test_the_jerk_weight_reaches_the_geometry_loss():
+    o, pos, x, origin, yq, glob = _encoded(3, 12)
+    xt, body = torch.from_numpy(x)[None], torch.from_numpy(o)[None]
+    valid = torch.ones(1, len(x), dtype=torch.float64)
+    knee = x.copy()
+    c = 1e-4  # metres per frame^3 on the left knee's target: third difference 6c at every frame
+    knee[:, S._REL_START[4]] += c * np.arange(len(x), dtype=np.float64) ** 3
+    plain = float(G.geometry_loss(torch.from_numpy(knee)[None], xt, body, valid, 0.0)[0])
+    jerk = float(G.geometry_loss(torch.from_numpy(knee)[None], xt, body, valid, 0.0, w_jerk=2.0)[0])
+    assert jerk - plain == pytest.approx(2.0 * (6.0 * c / G.SCALE_M) ** 2 / G.NUM_POINTS, rel=1e-6)
