@@ -41,13 +41,16 @@ def test_a_quadratic_error_has_no_jerk_and_padding_is_left_out():
     base = float(masked_mean_with_velocity(pred, target, valid, _sum_last, 1.0)[0])
     assert float(masked_mean_with_velocity(pred, target, valid, _sum_last, 1.0, w_jerk=5.0)[0]) == \
         pytest.approx(base, rel=1e-12)
-    # a spike in a padded frame (valid 0) must not reach the jerk term through any of its four windows
-    spiked = pred.clone()
-    spiked[0, 10] += 100.0
-    valid[0, 10:] = 0.0
-    a = masked_mean_with_velocity(pred, target, valid, _sum_last, 0.0, w_jerk=1.0)[0]
-    b = masked_mean_with_velocity(spiked, target, valid, _sum_last, 0.0, w_jerk=1.0)[0]
-    assert float(a) == pytest.approx(float(b), rel=1e-12)
+    # a spike in a padded frame (valid 0) must not reach the jerk term through any of its four windows,
+    # whether the padding trails the window or leads it (then the windows that hold it end on valid frames)
+    for padded, spike in ((slice(10, None), 10), (slice(0, 2), 1)):
+        valid = torch.ones(1, 12, dtype=torch.float64)
+        valid[0, padded] = 0.0
+        spiked = pred.clone()
+        spiked[0, spike] += 100.0
+        a = masked_mean_with_velocity(pred, target, valid, _sum_last, 0.0, w_jerk=1.0)[0]
+        b = masked_mean_with_velocity(spiked, target, valid, _sum_last, 0.0, w_jerk=1.0)[0]
+        assert float(a) == pytest.approx(float(b), rel=1e-12)
 
 
 def test_the_jerk_term_penalises_high_frequencies_far_above_slow_ones():
