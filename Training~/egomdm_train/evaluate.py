@@ -86,8 +86,8 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
     ``styles``, when a dict, receives {K: {style: {frames, MPJPE, LPE, MPJPE_offset_free, LPE_offset_free}}}
     with an ``all`` entry: the error per motion style, and what is left of it once each clip's constant error
     (heading frame, ``metrics.clip_offset_free_terms``) is removed; ``group_by`` "height" groups by body
-    instead (``body_group``). ``joints``, when a dict, receives {K: ``MetricAccumulator.per_joint``}. ``calls`` scores the estimate after that
-    many of the K denoiser calls (``ddim_sample``) instead of the last. ``noise_refresh`` and ``calls`` configure
+    instead (``body_group``). ``joints``, when a dict, receives {K: ``MetricAccumulator.per_joint``}.
+    ``calls`` scores the estimate after that many of the K denoiser calls (``ddim_sample``) instead of the last. ``noise_refresh`` and ``calls`` configure
     the default ``predict`` (``predict_sequence``); a ``predict`` passed in brings its own."""
     if predict is None:
         from functools import partial
@@ -174,14 +174,18 @@ def _fmt(v) -> str:
     return "-" if v is None or not np.isfinite(v) else f"{v:.2f}"
 
 
+def _steps_label(steps: int) -> str:
+    """The K column: "reg" for a regression row (0), "-" for the ground truth's (-1), else K."""
+    return {0: "reg", -1: "-"}.get(steps, str(steps))
+
+
 def markdown_table(rows: Sequence[dict], masking: str) -> str:
     cols = [c for c in COLUMNS if c != "HPE_masked" or masking != "none"]
     head = "| Model | K | " + " | ".join(c if c != "HPE_masked" else "HPE (masked)" for c in cols) + " |"
     sep = "|---|---|" + "---|" * len(cols)
     lines = [head, sep]
     for r in rows:
-        k = {0: "reg", -1: "-"}.get(r["steps"], str(r["steps"]))
-        lines.append(f"| {r['model']} | {k} | " + " | ".join(_fmt(r["metrics"].get(c)) for c in cols) + " |")
+        lines.append(f"| {r['model']} | {_steps_label(r['steps'])} | " + " | ".join(_fmt(r["metrics"].get(c)) for c in cols) + " |")
     return "\n".join(lines)
 
 
@@ -241,10 +245,7 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
 
 def joint_table(rows: Sequence[dict]) -> str:
     """One line per joint (Mecanim bone names), PE (cm) and Jitter (10^2 m/s^3) for each model row."""
-    heads = []
-    for r in rows:
-        k = {0: "reg"}.get(r["steps"], str(r["steps"]))
-        heads.append(f"{r['model']} K={k}")
+    heads = [f"{r['model']} K={_steps_label(r['steps'])}" for r in rows]
     lines = ["| joint | " + " | ".join(f"{h} PE | {h} Jitter" for h in heads) + " |",
              "|---|" + "---|---|" * len(rows)]
     for j, name in enumerate(B.HUMANOID_BONES):
@@ -256,9 +257,8 @@ def style_table(rows: Sequence[dict], group: str = "style") -> str:
     lines = [f"| Model | K | {group} | frames | MPJPE | LPE | MPJPE, clip offset removed | LPE, clip offset removed |",
              "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        k = {0: "reg"}.get(r["steps"], str(r["steps"]))
         m = r["metrics"]
-        lines.append(f"| {r['model']} | {k} | {r['style']} | {int(m['frames'])} | " +
+        lines.append(f"| {r['model']} | {_steps_label(r['steps'])} | {r['style']} | {int(m['frames'])} | " +
                      " | ".join(_fmt(m[c]) for c in STYLE_COLUMNS[1:]) + " |")
     return "\n".join(lines)
 

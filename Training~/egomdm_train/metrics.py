@@ -123,7 +123,7 @@ class MetricAccumulator:
         self._cnt: Dict[str, int] = {}
         self._div = []
         self.skipped_frames = 0
-        self._joint = {"PE": [np.zeros(22), 0], "Jitter": [np.zeros(22), 0]}  # per-joint sums, frames
+        self._joint = {"PE": [np.zeros(B.NUM_JOINTS), 0], "Jitter": [np.zeros(B.NUM_JOINTS), 0]}  # sums, frames
 
     def _put(self, key, s, c):
         self._sum[key] = self._sum.get(key, 0.0) + float(s)
@@ -163,7 +163,7 @@ class MetricAccumulator:
 
     def per_joint(self) -> Dict[str, np.ndarray]:
         """{"PE": [22] cm, "Jitter": [22] 10^2 m/s^3}: each joint's mean over the frames added (NaN before any)."""
-        return {k: s / n if n else np.full(22, np.nan) for k, (s, n) in self._joint.items()}
+        return {k: s / n if n else np.full(B.NUM_JOINTS, np.nan) for k, (s, n) in self._joint.items()}
 
     def result(self) -> Dict[str, float]:
         out = {}
