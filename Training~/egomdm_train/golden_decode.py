@@ -127,6 +127,17 @@ def cases():
     # 9: the HMD 25 cm above: the legs cannot follow (reach clamp), the arms still reach their controllers
     x, dev = _gt_case(rng, o, np.array([-0.2, 0.9, -0.4]), 1.9)
     add("hmd_above_reach", x, dev, hmd_shift=(0.0, 0.25, 0.0))
+    # 10: both ankle targets inside the legs' soft zone (99.5 % and 99.95 % of the leg's length): the default
+    # soft reach eases them in (model.md step 4), so C# and Python must agree on SoftReach itself
+    x, dev = _gt_case(rng, o, np.array([0.1, 0.95, 0.3]), 0.7)
+    x = x.copy()
+    for hip, knee, ankle, share in ((1, 4, 7, 0.995), (2, 5, 8, 0.9995)):
+        pos_hip = _shoulder_rel(x, o, hip)
+        s = S._REL_START[ankle]
+        way = x[s:s + 3] - pos_hip
+        reach = np.linalg.norm(o[knee]) + np.linalg.norm(o[ankle])
+        x[s:s + 3] = pos_hip + way / np.linalg.norm(way) * share * reach
+    add("ankles_in_soft_zone", x, dev)
     return o, out
 
 

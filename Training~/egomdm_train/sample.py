@@ -47,23 +47,36 @@ DEGENERATE_LENGTH = 1e-6
 
 @dataclass
 class LimbSettings:
-    """Per-limb IK settings; defaults equal the C# ``LimbSettings.Default``."""
+    """Per-limb IK settings; defaults equal the C# ``LimbSettings.Default`` (arms); ``LEG_DEFAULT`` the legs'."""
     target_weight: float = 1.0     # 0 = the network's wrist, 1 = the controller-derived wrist
     min_bend_degrees: float = 0.0  # bend 0 = straight limb
     max_bend_degrees: float = 175.0
     max_reach: float = 0.9999      # fraction of lu + ll, keeps the limb off the straight singularity
+    softness: float = 0.0          # soft reach, fraction of lu + ll (``soft_reach``); legs 0.01
 
-    def sanitized(self) -> "LimbSettings":
-        """C# ``LimbSettings.Sanitized``: non-finite fields take their default; weight in [0, 1], bends in
-        [0, 180] with the minimum lowered to the maximum, reach in [1e-3, 1]."""
-        d = LimbSettings()
+    def sanitized(self, defaults: "LimbSettings" = None) -> "LimbSettings":
+        """C# ``LimbSettings.Sanitized(defaults)``: non-finite fields take the defaults' value (``LimbSettings()``
+        when None); weight in [0, 1], bends in [0, 180] with the minimum lowered to the maximum, reach in
+        [1e-3, 1], softness in [0, MAX_SOFTNESS]."""
+        d = LimbSettings() if defaults is None else defaults
         fin = np.isfinite
         w = min(max(self.target_weight, 0.0), 1.0) if fin(self.target_weight) else d.target_weight
         hi = min(max(self.max_bend_degrees, 0.0), 180.0) if fin(self.max_bend_degrees) else d.max_bend_degrees
         lo = min(max(self.min_bend_degrees, 0.0), 180.0) if fin(self.min_bend_degrees) else d.min_bend_degrees
         lo = min(lo, hi)
         reach = min(max(self.max_reach, 1e-3), 1.0) if fin(self.max_reach) else d.max_reach
-        return LimbSettings(w, lo, hi, reach)
+        soft = min(max(self.softness, 0.0), MAX_SOFTNESS) if fin(self.softness) else d.softness
+        return LimbSettings(w, lo, hi, reach, soft)
+
+
+LEG_SOFTNESS = 0.01  # C# LimbSettings.DefaultLegSoftness
+MAX_SOFTNESS = 0.5
+LEG_DEFAULT = LimbSettings(softness=LEG_SOFTNESS)
+
+
+def default_limb_settings(limb: int) -> LimbSettings:
+    """C# ``LimbSettings.DefaultFor``: ``LEG_DEFAULT`` for a leg, ``LimbSettings()`` for an arm."""
+    return LEG_DEFAULT if limb in (B.LEFT_LEG, B.RIGHT_LEG) else LimbSettings()
 
 
 @dataclass
@@ -71,7 +84,7 @@ class IkSettings:
     """Settings of the four limbs in ``body.LIMBS`` order: left arm, right arm, left leg, right leg, the
     head anchor (C# ``IkSettings.headAnchorWeight``: 1 puts the head joint where the HMD says, 0 is off) and
     the foot plant (C# ``IkSettings.footPlantWeight``, ``plant_feet``; used by ``decode_session`` only)."""
-    limbs: Tuple[LimbSettings, ...] = field(default_factory=lambda: tuple(LimbSettings() for _ in range(4)))
+    limbs: Tuple[LimbSettings, ...] = field(default_factory=lambda: tuple(default_limb_settings(i) for i in range(4)))
     head_anchor_weight: float = 1.0
     foot_plant_weight: float = 0.5
 
@@ -203,6 +216,18 @@ def reach_limits(lu: float, ll: float, settings: LimbSettings):
     return lo, hi
 
 
+def soft_reach(dist, max_reach, soft_length):
+    """C# ``LimbIK.SoftReach``: ``dist`` up to ``max_reach - w``, then ``max_reach - w + w (1 - exp((max_reach - w
+    - dist) / w))`` (slope 1 there, approaching ``max_reach``); w = ``soft_length`` <= 0 returns ``dist``."""
+    dist = np.asarray(dist, dtype=np.float64)
+    w = float(soft_length)
+    if not (w > 0.0) or not np.isfinite(w):
+        return dist
+    start = max_reach - w
+    eased = start + w * (1.0 - np.exp(np.minimum(start - dist, 0.0) / w))
+    return np.where(dist > start, eased, dist)
+
+
 def _unit_or(v, fallback, eps):
     n = np.linalg.norm(v, axis=-1, keepdims=True)
     ok = np.isfinite(n) & (n >= eps)
@@ -231,7 +256,8 @@ def solve_limb(p_a, g_parent, offsets, limb: int, mid_target, child_target, g_po
     d = child_target - p_a
     dist = np.linalg.norm(d, axis=-1)
     u, _ = _unit_or(d, rest, DEGENERATE_LENGTH)
-    r = np.maximum(np.minimum(np.maximum(dist, lo), hi), MIN_REACH)
+    soft = settings.sanitized().softness * (lu + ll)
+    r = np.maximum(np.minimum(np.maximum(soft_reach(dist, hi, soft), lo), hi), MIN_REACH)
     cos_phi = np.clip((lu * lu + r * r - ll * ll) / (2.0 * lu * r), -1.0, 1.0) if lu > 0 else np.ones_like(r)
     sin_phi = np.sqrt(np.maximum(1.0 - cos_phi * cos_phi, 0.0))
     w = mid_target - p_a
@@ -320,7 +346,7 @@ def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_setti
         pos = pos + (w_head * delta)[:, None, :]  # a root translation moves every joint alike
 
     for limb, (a, b, c) in enumerate(B.LIMBS):
-        st = ik_settings.limbs[limb]
+        st = ik_settings.limbs[limb].sanitized(default_limb_settings(limb))
         pa = B.PARENTS[a]
         base = p0 if limb in (B.LEFT_ARM, B.RIGHT_ARM) else p0_legs
         mid_t = base + R.rotate(yq, x[:, _REL_START[b]:_REL_START[b] + 3])

@@ -43,8 +43,9 @@ def test_layout_blocks_tile_the_sample():
 def test_decode_of_encode_reproduces_ground_truth():
     o, q, root, pos, glob, dev = _scene()
     x = S.encode(q, root, o, dev, S.contacts_from_positions(pos))
+    hard = S.IkSettings(limbs=S.IkSettings().limbs[:2] + (S.LimbSettings(),) * 2)  # the exact inverse: no soft reach
     for masks in (np.ones((len(q), 2)), np.zeros((len(q), 2))):
-        d = S.decode(x, dev, masks, o)
+        d = S.decode(x, dev, masks, o, hard)
         assert np.abs(d["positions"] - pos).max() < 1e-4
         assert np.abs(np.abs(R.dot(d["local_rot"], q)) - 1).max() < 1e-8
         assert np.abs(d["root_pos"] - root).max() < 1e-9
@@ -143,6 +144,54 @@ def test_bend_limits_clamp_reach():
     assert np.allclose(r, [np.sqrt(lu**2 + ll**2 + 2 * lu * ll * np.cos(np.radians(20))), np.hypot(lu, ll)])
 
 
+def test_soft_reach_matches_its_closed_form_and_bounds_the_reach():
+    hi, w = 0.8, 0.008
+    d = np.linspace(0.0, 2.0, 20001)
+    r = S.soft_reach(d, hi, w)
+    start = hi - w
+    below = d <= start
+    assert np.array_equal(r[below], d[below])                       # untouched short of the zone
+    inside = ~below
+    assert np.allclose(r[inside], start + w * (1 - np.exp(-(d[inside] - start) / w)), rtol=0, atol=1e-15)
+    assert np.all(r <= hi) and np.all(np.diff(r) >= 0)               # never passes the cap, never turns back
+    assert np.all(r[d < hi + 20 * w] < hi)                           # nor reaches it within float64 reach
+    h = 1e-7
+    slope = (S.soft_reach(start + h, hi, w) - S.soft_reach(start, hi, w)) / h
+    assert abs(slope - 1.0) < 1e-4                                   # leaves the knee point with slope 1
+    assert hi - r[-1] < 1e-12                                        # and approaches the cap
+    assert abs((hi - S.soft_reach(hi, hi, w)) - w / np.e) < 1e-12   # at the cap it is w/e short
+    assert S.soft_reach(0.9, hi, 0.0) == 0.9 and S.soft_reach(0.9, hi, np.nan) == 0.9
+
+
+def test_leg_softness_takes_the_tremor_out_of_a_nearly_straight_knee():
+    # At full extension the knee's distance from the hip-ankle axis goes as sqrt(slack): 1 mm of ankle motion
+    # there swings the hard-capped knee by centimetres; the soft reach bounds that gain.
+    o = B.default_offsets()
+    lu, ll = np.linalg.norm(o[4]), np.linalg.norm(o[7])
+    length = lu + ll
+    dist = np.linspace(0.990, 0.9999, 200) * length
+    child_t = np.stack([np.zeros_like(dist), -dist, np.zeros_like(dist)], axis=-1)
+    mid_t = child_t * 0.5 + np.array([0.0, 0.0, 0.1])
+    n = len(dist)
+    knees = {}
+    for soft in (0.0, S.LEG_SOFTNESS):
+        mid, child = S.solve_limb(np.zeros((n, 3)), R.identity((n,)), o, B.LEFT_LEG, mid_t, child_t,
+                                  np.tile([0, 0, 1.0], (n, 1)), S.LimbSettings(softness=soft))
+        assert np.allclose(np.linalg.norm(mid, axis=-1), lu) and np.allclose(np.linalg.norm(child - mid, axis=-1), ll)
+        knees[soft] = mid[:, 2]
+    gain = {k: np.max(np.abs(np.diff(v)) / np.diff(dist)) for k, v in knees.items()}
+    assert gain[0.0] > 4 * gain[S.LEG_SOFTNESS], gain
+
+
+def test_limb_defaults_and_sanitising_of_the_softness():
+    ik = S.IkSettings()
+    assert [st.softness for st in ik.limbs] == [0.0, 0.0, S.LEG_SOFTNESS, S.LEG_SOFTNESS]
+    assert S.LimbSettings(softness=np.nan).sanitized(S.LEG_DEFAULT).softness == S.LEG_SOFTNESS
+    assert S.LimbSettings(softness=np.nan).sanitized().softness == 0.0
+    assert S.LimbSettings(softness=3.0).sanitized().softness == S.MAX_SOFTNESS
+    assert S.LimbSettings(softness=-1.0).sanitized().softness == 0.0
+
+
 def test_decode_bad_input_stays_finite():
     o, q, root, pos, glob, dev = _scene(3, 5)
     x = np.zeros((5, S.X_DIM))
@@ -182,6 +231,16 @@ def test_golden_decode_file_is_reproducible_and_sane(tmp_path):
     p = fresh["positions_2"].reshape(22, 3)
     lu, ll = np.linalg.norm(o[19]), np.linalg.norm(o[21])
     assert abs(np.linalg.norm(p[21] - p[17]) - (lu + ll) * 0.9999) < 1e-9
+    # case 10: both ankles inside the legs' soft zone, so the file checks SoftReach: each ankle stops short of
+    # its target by the closed form's amount, where a hard reach would put it on the target
+    x = fresh["x0_10"]
+    p = fresh["positions_10"].reshape(22, 3)
+    frame = fresh["frame_10"]
+    for hip, knee, ankle, share in ((1, 4, 7, 0.995), (2, 5, 8, 0.9995)):
+        length = np.linalg.norm(o[knee]) + np.linalg.norm(o[ankle])
+        got = np.linalg.norm(p[ankle] - p[hip])
+        want = S.soft_reach(share * length, 0.9999 * length, S.LEG_SOFTNESS * length)
+        assert abs(got - want) < 2e-6 and share * length - got > 5e-4, (ankle, got, want)
 
 
 def test_golden_decode_anchored_cases_put_the_head_at_the_hmd(tmp_path):

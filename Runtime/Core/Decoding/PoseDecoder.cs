@@ -104,7 +104,7 @@ namespace EgoMDM.Core
                 var limb = (Limb)l;
                 int a = Skeleton.LimbParent(limb), b = Skeleton.LimbMid(limb), c = Skeleton.LimbChild(limb);
                 int pa = Skeleton.Parent(a);
-                LimbSettings st = settings.Get(limb).Sanitized();
+                LimbSettings st = settings.Get(limb).Sanitized(LimbSettings.DefaultFor(limb));
                 Vec3 targetBase = Skeleton.IsArm(limb) ? p0 : p0Legs;
                 Vec3 midTarget = targetBase + yRot * Read3(x, SampleLayout.RelativePosition(SampleLayout.RelativeIndexOf(b)));
                 Vec3 childTarget = targetBase + yRot * Read3(x, SampleLayout.RelativePosition(SampleLayout.RelativeIndexOf(c)));

@@ -33,8 +33,8 @@ namespace EgoMDM.Core
         {
             leftArm = LimbSettings.Default,
             rightArm = LimbSettings.Default,
-            leftLeg = LimbSettings.Default,
-            rightLeg = LimbSettings.Default,
+            leftLeg = LimbSettings.LegDefault,
+            rightLeg = LimbSettings.LegDefault,
             headAnchorWeight = DefaultHeadAnchorWeight,
             footPlantWeight = DefaultFootPlantWeight,
         };
@@ -54,15 +54,19 @@ namespace EgoMDM.Core
         public readonly float SanitizedFootPlantWeight =>
             IsUnset || !float.IsFinite(footPlantWeight) ? DefaultFootPlantWeight : Math.Clamp(footPlantWeight, 0f, 1f);
 
+        /// <summary>The limb's settings as stored; an unset one (<see cref="LimbSettings.IsUnset"/>) is that limb's
+        /// defaults (<see cref="LimbSettings.DefaultFor"/>), so arms and legs each keep theirs.</summary>
         public readonly LimbSettings Get(Limb limb)
         {
+            LimbSettings s;
             switch (limb)
             {
-                case Limb.LeftArm: return leftArm;
-                case Limb.RightArm: return rightArm;
-                case Limb.LeftLeg: return leftLeg;
-                default: return rightLeg;
+                case Limb.LeftArm: s = leftArm; break;
+                case Limb.RightArm: s = rightArm; break;
+                case Limb.LeftLeg: s = leftLeg; break;
+                default: s = rightLeg; break;
             }
+            return s.IsUnset ? LimbSettings.DefaultFor(limb) : s;
         }
     }
 }

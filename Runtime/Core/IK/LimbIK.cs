@@ -37,6 +37,23 @@ namespace EgoMDM.Core
         public static float ClampReach(float distance, float min, float max) =>
             MathF.Max(MathF.Min(MathF.Max(distance, min), max), MinReach);
 
+        /// <summary>
+        /// The soft reach: <paramref name="distance"/> itself up to <c>max - w</c>, then
+        /// <c>max - w + w (1 - exp((max - w - distance) / w))</c>, which leaves that point with slope 1 and approaches
+        /// <paramref name="max"/> without reaching it. <c>w</c> = <paramref name="softLength"/> (m); w &lt;= 0 or
+        /// non-finite returns the distance (the hard cap then applies alone). Why: at full extension the mid joint's
+        /// offset from the limb's axis goes as the square root of the slack, so the last millimetres of reach move it
+        /// by centimetres; easing them in bounds that gain.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static float SoftReach(float distance, float max, float softLength)
+        {
+            if (!(softLength > 0f) || !float.IsFinite(softLength)) return distance;
+            float start = max - softLength;
+            if (!(distance > start)) return distance;
+            return start + softLength * (1f - MathF.Exp((start - distance) / softLength));
+        }
+
         /// <summary>MathF.Cos(175 degrees): the default largest bend.</summary>
         const float CosDefaultMaxBend = -0.99619466f;
 
@@ -65,7 +82,8 @@ namespace EgoMDM.Core
         /// limb's world direction used when the child target sits on the parent (<c>|d| &lt; 1e-6</c>; the decoder
         /// passes <c>G_parent(a) * o_b/|o_b|</c>); <paramref name="poleDirection"/> the bend direction used when the
         /// predicted mid joint lies on the parent-child axis. Outputs: <c>child' = P_a + r u</c> and
-        /// <c>mid' = P_a + lu (u cos phi + v sin phi)</c> with r the clamped reach (<see cref="ReachLimits"/>),
+        /// <c>mid' = P_a + lu (u cos phi + v sin phi)</c> with r the soft (<see cref="SoftReach"/>, w = softness (lu + ll))
+        /// then clamped reach (<see cref="ReachLimits"/>),
         /// <c>cos phi = (lu² + r² - ll²) / (2 lu r)</c> clamped to [-1, 1], and v the unit part of
         /// <c>(mid - P_a)</c> perpendicular to u, else of the pole, else <see cref="Rotation.AnyPerpendicular"/>(u).
         /// A non-finite target is replaced by the rest pose of the limb (straight along restDirection, mid on it).
@@ -97,7 +115,9 @@ namespace EgoMDM.Core
             Vec3 d = childTarget - parentPosition;
             float dl = d.Length;
             u = dl >= DegenerateLength ? d / dl : Rest(restDirection);
-            r = ClampReach(dl, rMin, rMax);
+            // Zero softness (every arm, and an unset value) needs no sanitising: ReachLimits has done the rest.
+            float soft = settings.softness == 0f ? 0f : settings.Sanitized().softness * (lu + ll);
+            r = ClampReach(SoftReach(dl, rMax, soft), rMin, rMax);
 
             // phi is never needed as an angle: cos phi from the law of cosines, sin phi >= 0 from it.
             float cosPhi = lu > 0f ? (lu * lu + r * r - ll * ll) / (2f * lu * r) : 1f;

@@ -80,9 +80,12 @@ namespace EgoMDM.Tests
                 {
                     int hip = side == 0 ? 1 : 2, ankle = side == 0 ? 7 : 8;
                     float need = Vec3.Distance(anchored.Position(hip), truth[ankle]);
-                    float reach = (shape.BoneLength(hip + 3) + shape.BoneLength(ankle)) * 0.999f;
+                    // Reachable: short of the soft zone, where the default legs ease the last 1% of their reach in.
+                    float reach = (shape.BoneLength(hip + 3) + shape.BoneLength(ankle)) *
+                                  (LimbSettings.DefaultMaxReach - LimbSettings.DefaultLegSoftness);
                     float shortest = MathF.Abs(shape.BoneLength(hip + 3) - shape.BoneLength(ankle)) + 0.05f;
-                    if (need < reach && need > shortest)
+                    float needFree = Vec3.Distance(free.Position(hip), truth[ankle]);
+                    if (need < reach && needFree < reach && need > shortest)
                     {
                         Assert.That(Vec3.Distance(anchored.Position(ankle), free.Position(ankle)), Is.LessThan(1e-4f),
                             $"trial {i} ankle {ankle}");

@@ -40,7 +40,10 @@ namespace EgoMDM.Tests
             var x = new float[SampleLayout.Size];
             var pos = new Vec3[22];
             var glob = new Quat[22];
+            // The exact inverse needs the hard reach: the legs' default soft reach eases a nearly straight leg in.
             IkSettings ik = IkSettings.Default;
+            ik.leftLeg.softness = 0f;
+            ik.rightLeg.softness = 0f;
             float worstPos = 0f, worstRot = 0f;
             for (int trial = 0; trial < 500; trial++)
             {

@@ -226,6 +226,75 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void SoftReachMatchesItsClosedFormAndNeverPassesTheCap()
+        {
+            const float max = 0.8f, w = 0.008f;
+            float start = max - w, previous = 0f;
+            for (int i = 0; i <= 4000; i++)
+            {
+                float d = i * 0.0005f;
+                float r = LimbIK.SoftReach(d, max, w);
+                double want = d <= start ? d : start + w * (1.0 - Math.Exp((start - (double)d) / w));
+                Assert.That(r, Is.EqualTo((float)want).Within(2e-7f), $"distance {d}");
+                Assert.That(r, Is.LessThanOrEqualTo(max));
+                Assert.That(r, Is.GreaterThanOrEqualTo(previous));
+                previous = r;
+            }
+            Assert.That(max - LimbIK.SoftReach(max, max, w), Is.EqualTo(w / MathF.E).Within(1e-6f)); // w/e short at the cap
+            Assert.That(LimbIK.SoftReach(0.9f, max, 0f), Is.EqualTo(0.9f));
+            Assert.That(LimbIK.SoftReach(0.9f, max, float.NaN), Is.EqualTo(0.9f));
+        }
+
+        [Test]
+        public void SoftLegsStopShortOfANearlyStraightTargetByTheSoftReach()
+        {
+            float lu = 0.42f, ll = 0.41f, length = lu + ll;
+            LimbSettings soft = LimbSettings.LegDefault, hard = soft;
+            hard.softness = 0f;
+            float knee = 0f, kneeHard = 0f, gain = 0f, gainHard = 0f;
+            for (int i = 0; i <= 200; i++)
+            {
+                float d = length * (0.990f + 0.0099f * i / 200f);
+                var child = new Vec3(0f, -d, 0f);
+                var mid = new Vec3(0f, -0.5f * d, 0.1f);
+                LimbIK.RefinePositions(Vec3.Zero, lu, ll, mid, child, -Vec3.UnitY, Vec3.UnitZ, soft, out Vec3 m, out Vec3 c);
+                LimbIK.RefinePositions(Vec3.Zero, lu, ll, mid, child, -Vec3.UnitY, Vec3.UnitZ, hard, out Vec3 mh, out _);
+                float want = LimbIK.SoftReach(d, length * LimbSettings.DefaultMaxReach, LimbSettings.DefaultLegSoftness * length);
+                Assert.That(c.Length, Is.EqualTo(want).Within(2e-6f));
+                Assert.That(m.Length, Is.EqualTo(lu).Within(2e-6f));
+                Assert.That((c - m).Length, Is.EqualTo(ll).Within(2e-6f));
+                if (i > 0)
+                {
+                    float step = length * 0.0099f / 200f;
+                    gain = MathF.Max(gain, MathF.Abs(m.z - knee) / step);
+                    gainHard = MathF.Max(gainHard, MathF.Abs(mh.z - kneeHard) / step);
+                }
+                knee = m.z;
+                kneeHard = mh.z;
+            }
+            // How far the knee swings per metre of ankle motion near full extension: the reason for the soft reach.
+            Assert.That(gainHard, Is.GreaterThan(4f * gain), $"hard {gainHard}, soft {gain}");
+        }
+
+        [Test]
+        public void EachLimbKeepsItsOwnDefaults()
+        {
+            Assert.That(IkSettings.Default.Get(Limb.LeftLeg).softness, Is.EqualTo(LimbSettings.DefaultLegSoftness));
+            Assert.That(IkSettings.Default.Get(Limb.LeftArm).softness, Is.EqualTo(0f));
+            // Unset limbs inside settings that are otherwise set take their limb's defaults, not the arms'.
+            var partial = new IkSettings { leftArm = new LimbSettings(0.5f, 0f, 175f, 0.9999f), footPlantWeight = 0.3f };
+            Assert.That(partial.Get(Limb.RightLeg).softness, Is.EqualTo(LimbSettings.DefaultLegSoftness));
+            Assert.That(partial.Get(Limb.RightArm).softness, Is.EqualTo(0f));
+            Assert.That(default(IkSettings).Get(Limb.LeftLeg).softness, Is.EqualTo(LimbSettings.DefaultLegSoftness));
+            // A non-finite softness takes the given defaults' value; out-of-range values are clamped.
+            var bad = new LimbSettings(1f, 0f, 175f, 0.9999f, float.NaN);
+            Assert.That(bad.Sanitized(LimbSettings.LegDefault).softness, Is.EqualTo(LimbSettings.DefaultLegSoftness));
+            Assert.That(bad.Sanitized().softness, Is.EqualTo(0f));
+            Assert.That(new LimbSettings(1f, 0f, 175f, 0.9999f, 3f).Sanitized().softness, Is.EqualTo(LimbSettings.MaxSoftness));
+            Assert.That(new LimbSettings(1f, 0f, 175f, 0.9999f, -1f).Sanitized().softness, Is.EqualTo(0f));
+        }
+
+        [Test]
         public void SolveAllocatesNoManagedMemory()
         {
             var rng = new Random(102);
