@@ -76,7 +76,7 @@ namespace EgoMDM.Cli
         }
 
         public static string Json(IReadOnlyList<Row> rows, Row overall, string model, int steps, string masking, ulong seed,
-            float footPlant)
+            float footPlant, float legSoftness)
         {
             using var stream = new MemoryStream();
             using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true }))
@@ -87,6 +87,7 @@ namespace EgoMDM.Cli
                 w.WriteString("masking", masking);
                 w.WriteNumber("seed", seed);
                 w.WriteNumber("foot_plant", footPlant);
+                w.WriteNumber("leg_softness", legSoftness);
                 w.WritePropertyName("sessions");
                 w.WriteStartArray();
                 foreach (Row r in rows) WriteRow(w, r);

@@ -5,10 +5,10 @@ using EgoMDM.Onnx;
 namespace EgoMDM.Cli
 {
     /// <summary>Options shared by the verbs that run the model: --model, --steps, --seed, --noise-refresh,
-    /// --foot-plant.</summary>
+    /// --foot-plant, --leg-softness.</summary>
     public sealed class TrackerOptions
     {
-        public static readonly string[] Valued = { "model", "steps", "seed", "noise-refresh", "foot-plant" };
+        public static readonly string[] Valued = { "model", "steps", "seed", "noise-refresh", "foot-plant", "leg-softness" };
         public const string Help =
             "  --model DIR     model folder with egomdm.json (default: the bundled Runtime/Models)\n" +
             "  --steps K       DDIM steps per frame, 1..1000 (default: the model's, 5)\n" +
@@ -17,7 +17,9 @@ namespace EgoMDM.Cli
             "  --noise-refresh R  share of the diffusion noise redrawn each frame, 0..1: 0 keeps one draw per\n" +
             "                  session (temporally coherent, default), 1 draws independent noise per frame\n" +
             "  --foot-plant W  how strongly contact feet stay planted, 0..1 (IkSettings.footPlantWeight;\n" +
-            "                  default 0.5, 0 = off)\n";
+            "                  default 0.5, 0 = off)\n" +
+            "  --leg-softness S  the legs' soft reach, 0..0.5 of the leg's length (LimbSettings.softness;\n" +
+            "                  default 0.01, 0 = the hard cap)\n";
 
         /// <summary>The trainer's evaluate default, so both sides draw the same masks and noise by default.</summary>
         public const ulong DefaultSeed = 12345;
@@ -27,6 +29,7 @@ namespace EgoMDM.Cli
         public ulong Seed;
         public float NoiseRefresh;
         public float FootPlant;
+        public float LegSoftness;
 
         public static TrackerOptions From(string verb, CommandLine cl) => new TrackerOptions
         {
@@ -35,6 +38,7 @@ namespace EgoMDM.Cli
             Seed = cl.ULong(verb, "seed", DefaultSeed),
             NoiseRefresh = cl.Float(verb, "noise-refresh", 0f, 0f, 1f),
             FootPlant = cl.Float(verb, "foot-plant", IkSettings.DefaultFootPlantWeight, 0f, 1f),
+            LegSoftness = cl.Float(verb, "leg-softness", LimbSettings.DefaultLegSoftness, 0f, LimbSettings.MaxSoftness),
         };
 
         public BodyTracker CreateTracker(OnnxMotionModel model)
@@ -44,6 +48,8 @@ namespace EgoMDM.Cli
             settings.noiseSeed = Seed;
             settings.noiseRefresh = NoiseRefresh;
             settings.ik.footPlantWeight = FootPlant;
+            settings.ik.leftLeg.softness = LegSoftness;
+            settings.ik.rightLeg.softness = LegSoftness;
             return new BodyTracker(model, model, model.Info, settings);
         }
 

@@ -185,6 +185,27 @@ namespace EgoMDM.Runtime.Tests
         }
 
         [Test]
+        public void EvalLegSoftnessOptionReachesTheTracker()
+        {
+            double Lpe(string softness, out double reported)
+            {
+                int rc = Run(out string o, out string e, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--json",
+                    "--steps", "1", "--leg-softness", softness);
+                Assert.AreEqual(ExitCode.Ok, rc, e);
+                using var doc = System.Text.Json.JsonDocument.Parse(o);
+                reported = doc.RootElement.GetProperty("leg_softness").GetDouble();
+                return doc.RootElement.GetProperty("overall").GetProperty("lpe_cm").GetDouble();
+            }
+            double hard = Lpe("0", out double s0), soft = Lpe("0.5", out double s1);
+            Assert.AreEqual(0.0, s0);
+            Assert.AreEqual(0.5, s1);
+            Assert.AreNotEqual(hard, soft, "the softness changes the legs");
+            int bad = Run(out _, out string err, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--leg-softness", "0.7");
+            Assert.AreNotEqual(ExitCode.Ok, bad);
+            StringAssert.Contains("leg-softness", err);
+        }
+
+        [Test]
         public void EvalSkipsSessionsWithoutTruthAndTable()
         {
             int rc = Run(out string o, out string e, "eval", Path.Combine(_dir, "walk.egosession"), Path.Combine(_dir, "nobody.egosession"),

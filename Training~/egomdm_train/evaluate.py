@@ -71,6 +71,14 @@ def clip_mask(n: int, masking: str, seed: int) -> np.ndarray:
     return np.stack([left, right], axis=-1).astype(np.float32)
 
 
+def decode_settings(foot_plant: float = S.FOOT_PLANT_DEFAULT_WEIGHT, leg_softness: float = S.LEG_SOFTNESS
+                    ) -> S.IkSettings:
+    """The runtime's IK settings with the foot plant weight and both legs' soft reach (``--foot-plant``,
+    ``--leg-softness``) set; everything else at its default."""
+    legs = S.LimbSettings(softness=leg_softness)
+    return S.IkSettings(limbs=S.IkSettings().limbs[:2] + (legs, legs), foot_plant_weight=foot_plant)
+
+
 def _is_regression(model) -> bool:
     return getattr(model, "mode", "diffusion") == "regression"
 
@@ -230,9 +238,11 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
                 style_rows.append({"model": label, "steps": k, "style": st,
                                    "metrics": {c: float(v) for c, v in per[st].items()}})
     frames = int(sum(int(data["clip_len"][c]) for c in clips))
-    plant = (ik_settings or S.IkSettings()).sanitized_foot_plant_weight()
+    ik = ik_settings or S.IkSettings()
+    plant = ik.sanitized_foot_plant_weight()
+    softness = [ik.limbs[limb].sanitized(S.default_limb_settings(limb)).softness for limb in (B.LEFT_LEG, B.RIGHT_LEG)]
     report = {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
-              "noise_refresh": noise_refresh, "foot_plant_weight": plant, "calls": calls,
+              "noise_refresh": noise_refresh, "foot_plant_weight": plant, "leg_softness": softness, "calls": calls,
               "rows": rows, "table": markdown_table(rows, masking)}
     if by_style or by_height:
         report["style_rows"] = style_rows
@@ -284,6 +294,8 @@ def main(argv=None) -> int:
                     help="also a table per motion style, with the error left once each clip's constant offset is removed")
     ap.add_argument("--foot-plant", type=float, default=S.FOOT_PLANT_DEFAULT_WEIGHT,
                     help="foot plant weight (IkSettings.footPlantWeight; model.md decoding step 0): 0 = off")
+    ap.add_argument("--leg-softness", type=float, default=S.LEG_SOFTNESS,
+                    help="both legs' soft reach (LimbSettings.softness; model.md decoding step 4): 0 = the hard cap")
     ap.add_argument("--calls", type=int, default=None,
                     help="score the estimate after this many of the K denoiser calls (a diagnostic); default all")
     ap.add_argument("--json", default=None)
@@ -306,10 +318,11 @@ def main(argv=None) -> int:
             m.eval()
     report = run(models, data, a.split, a.steps, a.masking, a.max_clips, a.seed, diversity_samples=a.diversity,
                  log=lambda s: print(s, file=sys.stderr, flush=True), noise_refresh=a.noise_refresh,
-                 by_style=a.by_style, ik_settings=S.IkSettings(foot_plant_weight=a.foot_plant), calls=a.calls,
+                 by_style=a.by_style, ik_settings=decode_settings(a.foot_plant, a.leg_softness), calls=a.calls,
                  by_height=a.by_height, per_joint=a.per_joint)
     print(f"split {report['split']}, masking {report['masking']}, {report['clips']} clips, "
-          f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min), foot plant {report['foot_plant_weight']}"
+          f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min), foot plant {report['foot_plant_weight']}, "
+          f"leg softness {report['leg_softness'][0]}"
           + (f", scored after denoiser call {a.calls}" if a.calls else "") + "\n")
     print(report["table"])
     if a.by_style or a.by_height:

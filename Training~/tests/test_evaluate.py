@@ -61,10 +61,12 @@ def oracle_predict(model, cond, steps, seed):
 
 def test_oracle_model_scores_zero_error(data):
     model = OracleModel(data)
-    # The foot plant off: the truth must come back exactly through prediction, decoding and metrics.
+    # The foot plant off and the legs' hard reach: the truth must come back exactly through prediction,
+    # decoding and metrics.
     rep = E.run([("oracle", model)], data, "heldout", [2, 5], "none", predict=oracle_predict,
-                ik_settings=S.IkSettings(foot_plant_weight=0.0))
+                ik_settings=E.decode_settings(foot_plant=0.0, leg_softness=0.0))
     assert rep["clips"] == 2 and rep["frames"] == 90 and rep["foot_plant_weight"] == 0.0
+    assert rep["leg_softness"] == [0.0, 0.0]
     assert [r["steps"] for r in rep["rows"]] == [-1, 2, 5]
     assert rep["rows"][0]["model"] == "ground-truth" and rep["rows"][0]["metrics"]["MPJPE"] == 0
     assert rep["rows"][0]["metrics"]["Jitter"] > 0
@@ -76,6 +78,7 @@ def test_oracle_model_scores_zero_error(data):
     # With the default plant the truth's contact feet (which move under 1 cm a frame) lag a little, no more.
     planted = E.run([("oracle", model)], data, "heldout", [5], "none", predict=oracle_predict)
     assert planted["foot_plant_weight"] == S.FOOT_PLANT_DEFAULT_WEIGHT
+    assert planted["leg_softness"] == [S.LEG_SOFTNESS, S.LEG_SOFTNESS]
     assert 0.0 < planted["rows"][1]["metrics"]["MPJPE"] < 0.1
 
 
@@ -232,3 +235,15 @@ def test_per_joint_reports_each_joints_error_beside_the_totals(data):
     assert rep["joint_table"].splitlines()[0] == "| joint | o K=5 PE | o K=5 Jitter |"
     assert rep["joint_table"].splitlines()[2].startswith("| Hips | ")
     assert "joint_rows" not in E.run([("o", model)], data, "heldout", [5], "none", predict=oracle_predict)
+
+
+def test_leg_softness_reaches_the_decoder_and_only_the_legs(data):
+    # The largest softness eases every leg whose ankle is within half its length of full reach: the legs'
+    # error appears, the arms' and the hands' stay as the hard reach leaves them.
+    model = OracleModel(data)
+    hard = E.run([("oracle", model)], data, "heldout", [5], "none", predict=oracle_predict,
+                 ik_settings=E.decode_settings(foot_plant=0.0, leg_softness=0.0))["rows"][1]["metrics"]
+    soft = E.run([("oracle", model)], data, "heldout", [5], "none", predict=oracle_predict,
+                 ik_settings=E.decode_settings(foot_plant=0.0, leg_softness=S.MAX_SOFTNESS))["rows"][1]["metrics"]
+    assert soft["LPE"] > hard["LPE"] + 0.5
+    assert abs(soft["HPE"] - hard["HPE"]) < 1e-9 and abs(soft["UPE"] - hard["UPE"]) < 1e-9

@@ -82,7 +82,7 @@ namespace EgoMDM.Cli
                 IAnsiConsole console = Terminal.Out();
                 console.Write(MetricsReport.Table(rows, all, $"EgoMDM demo, K = {k}, masking {ControllerMasking.Name(masking)}", console.Profile.Width));
                 string json = Path.Combine(outDir, "metrics.json");
-                File.WriteAllText(json, MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant));
+                File.WriteAllText(json, MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness));
                 written.Add(json);
             }
             Console.Out.WriteLine("wrote:");

@@ -80,7 +80,7 @@ namespace EgoMDM.Cli
             var all = new MetricsReport.Row { Name = "all", Metrics = overall.Result(), Counters = totals };
             int k = opt.EffectiveSteps(model);
             if (json)
-                Console.Out.WriteLine(MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant));
+                Console.Out.WriteLine(MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness));
             else
             {
                 IAnsiConsole console = Terminal.Out();
