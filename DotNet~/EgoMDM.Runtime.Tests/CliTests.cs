@@ -163,46 +163,45 @@ namespace EgoMDM.Runtime.Tests
             Assert.AreEqual("left", doc.RootElement.GetProperty("masking").GetString());
         }
 
+        /// <summary>One eval of walk.egosession at K = 1 with --option value: the overall metric and the option's
+        /// value as the JSON report records it.</summary>
+        double EvalWith(string option, string value, string reportedKey, string metric, out double reported)
+        {
+            int rc = Run(out string o, out string e, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--json",
+                "--steps", "1", "--" + option, value);
+            Assert.AreEqual(ExitCode.Ok, rc, e);
+            using var doc = System.Text.Json.JsonDocument.Parse(o);
+            reported = doc.RootElement.GetProperty(reportedKey).GetDouble();
+            return doc.RootElement.GetProperty("overall").GetProperty(metric).GetDouble();
+        }
+
+        void AssertOutOfRangeIsRefused(string option, string value)
+        {
+            int bad = Run(out _, out string err, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--" + option, value);
+            Assert.AreNotEqual(ExitCode.Ok, bad);
+            StringAssert.Contains(option, err);
+        }
+
         [Test]
         public void EvalFootPlantOptionReachesTheTracker()
         {
-            double Jitter(string weight, out double reported)
-            {
-                int rc = Run(out string o, out string e, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--json",
-                    "--steps", "1", "--foot-plant", weight);
-                Assert.AreEqual(ExitCode.Ok, rc, e);
-                using var doc = System.Text.Json.JsonDocument.Parse(o);
-                reported = doc.RootElement.GetProperty("foot_plant").GetDouble();
-                return doc.RootElement.GetProperty("overall").GetProperty("jitter_1e2_m_s3").GetDouble();
-            }
-            double off = Jitter("0", out double w0), on = Jitter("1", out double w1);
+            double off = EvalWith("foot-plant", "0", "foot_plant", "jitter_1e2_m_s3", out double w0);
+            double on = EvalWith("foot-plant", "1", "foot_plant", "jitter_1e2_m_s3", out double w1);
             Assert.AreEqual(0.0, w0);
             Assert.AreEqual(1.0, w1);
             Assert.AreNotEqual(off, on, "the weight changes the reconstruction");
-            int bad = Run(out _, out string err, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--foot-plant", "2");
-            Assert.AreNotEqual(ExitCode.Ok, bad);
-            StringAssert.Contains("foot-plant", err);
+            AssertOutOfRangeIsRefused("foot-plant", "2");
         }
 
         [Test]
         public void EvalLegSoftnessOptionReachesTheTracker()
         {
-            double Lpe(string softness, out double reported)
-            {
-                int rc = Run(out string o, out string e, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--json",
-                    "--steps", "1", "--leg-softness", softness);
-                Assert.AreEqual(ExitCode.Ok, rc, e);
-                using var doc = System.Text.Json.JsonDocument.Parse(o);
-                reported = doc.RootElement.GetProperty("leg_softness").GetDouble();
-                return doc.RootElement.GetProperty("overall").GetProperty("lpe_cm").GetDouble();
-            }
-            double hard = Lpe("0", out double s0), soft = Lpe("0.5", out double s1);
+            double hard = EvalWith("leg-softness", "0", "leg_softness", "lpe_cm", out double s0);
+            double soft = EvalWith("leg-softness", "0.5", "leg_softness", "lpe_cm", out double s1);
             Assert.AreEqual(0.0, s0);
             Assert.AreEqual(0.5, s1);
             Assert.AreNotEqual(hard, soft, "the softness changes the legs");
-            int bad = Run(out _, out string err, "eval", Path.Combine(_dir, "walk.egosession"), "--model", _model.Path, "--leg-softness", "0.7");
-            Assert.AreNotEqual(ExitCode.Ok, bad);
-            StringAssert.Contains("leg-softness", err);
+            AssertOutOfRangeIsRefused("leg-softness", "0.7");
         }
 
         [Test]
