@@ -182,26 +182,17 @@ namespace EgoMDM.Runtime.Tests
             StringAssert.Contains(option, err);
         }
 
-        [Test]
-        public void EvalFootPlantOptionReachesTheTracker()
+        [TestCase("foot-plant", "foot_plant", "jitter_1e2_m_s3", "0", "1", "2")]
+        [TestCase("leg-softness", "leg_softness", "lpe_cm", "0", "0.5", "0.7")]
+        public void EvalIkOptionReachesTheTracker(string option, string reportedKey, string metric, string low,
+            string high, string outOfRange)
         {
-            double off = EvalWith("foot-plant", "0", "foot_plant", "jitter_1e2_m_s3", out double w0);
-            double on = EvalWith("foot-plant", "1", "foot_plant", "jitter_1e2_m_s3", out double w1);
-            Assert.AreEqual(0.0, w0);
-            Assert.AreEqual(1.0, w1);
-            Assert.AreNotEqual(off, on, "the weight changes the reconstruction");
-            AssertOutOfRangeIsRefused("foot-plant", "2");
-        }
-
-        [Test]
-        public void EvalLegSoftnessOptionReachesTheTracker()
-        {
-            double hard = EvalWith("leg-softness", "0", "leg_softness", "lpe_cm", out double s0);
-            double soft = EvalWith("leg-softness", "0.5", "leg_softness", "lpe_cm", out double s1);
-            Assert.AreEqual(0.0, s0);
-            Assert.AreEqual(0.5, s1);
-            Assert.AreNotEqual(hard, soft, "the softness changes the legs");
-            AssertOutOfRangeIsRefused("leg-softness", "0.7");
+            double atLow = EvalWith(option, low, reportedKey, metric, out double reportedLow);
+            double atHigh = EvalWith(option, high, reportedKey, metric, out double reportedHigh);
+            Assert.AreEqual(double.Parse(low, System.Globalization.CultureInfo.InvariantCulture), reportedLow);
+            Assert.AreEqual(double.Parse(high, System.Globalization.CultureInfo.InvariantCulture), reportedHigh);
+            Assert.AreNotEqual(atLow, atHigh, $"--{option} changes the reconstruction ({metric})");
+            AssertOutOfRangeIsRefused(option, outOfRange);
         }
 
         [Test]
