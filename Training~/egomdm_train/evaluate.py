@@ -95,8 +95,9 @@ def evaluate_model(model, data: Dict[str, np.ndarray], clips: Sequence[int], ste
     with an ``all`` entry: the error per motion style, and what is left of it once each clip's constant error
     (heading frame, ``metrics.clip_offset_free_terms``) is removed; ``group_by`` "height" groups by body
     instead (``body_group``). ``joints``, when a dict, receives {K: ``MetricAccumulator.per_joint``}.
-    ``calls`` scores the estimate after that many of the K denoiser calls (``ddim_sample``) instead of the last. ``noise_refresh`` and ``calls`` configure
-    the default ``predict`` (``predict_sequence``); a ``predict`` passed in brings its own."""
+    ``calls`` scores the estimate after that many of the K denoiser calls (``ddim_sample``) instead of the last.
+    ``noise_refresh`` and ``calls`` configure the default ``predict`` (``predict_sequence``); a ``predict`` passed
+    in brings its own."""
     if predict is None:
         from functools import partial
         from .sampling import predict_sequence

@@ -23,10 +23,13 @@ namespace EgoMDM.Core
         /// Settings are sanitised first. When the lower end exceeds the upper end the reach is the upper end
         /// (floored at <see cref="MinReach"/>).
         /// </summary>
-        public static void ReachLimits(float upperLength, float lowerLength, in LimbSettings settings, out float min, out float max)
+        public static void ReachLimits(float upperLength, float lowerLength, in LimbSettings settings, out float min, out float max) =>
+            SanitizedReachLimits(upperLength, lowerLength, settings.Sanitized(), out min, out max);
+
+        /// <summary><see cref="ReachLimits"/> for settings that are already sanitised.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void SanitizedReachLimits(float lu, float ll, in LimbSettings s, out float min, out float max)
         {
-            LimbSettings s = settings.Sanitized();
-            float lu = upperLength, ll = lowerLength;
             float chordMaxBend = Chord(lu, ll, s.maxBendDegrees);
             float chordMinBend = Chord(lu, ll, s.minBendDegrees);
             min = MathF.Max(MathF.Max(MathF.Abs(lu - ll), MinReach), chordMaxBend);
@@ -111,13 +114,12 @@ namespace EgoMDM.Core
             if (!childTarget.IsFinite) childTarget = parentPosition + Rest(restDirection) * (lu + ll);
             if (!midTarget.IsFinite) midTarget = parentPosition + Rest(restDirection) * lu;
 
-            ReachLimits(lu, ll, settings, out float rMin, out float rMax);
+            LimbSettings s = settings.Sanitized();
+            SanitizedReachLimits(lu, ll, s, out float rMin, out float rMax);
             Vec3 d = childTarget - parentPosition;
             float dl = d.Length;
             u = dl >= DegenerateLength ? d / dl : Rest(restDirection);
-            // Zero softness (every arm, and an unset value) needs no sanitising: ReachLimits has done the rest.
-            float soft = settings.softness == 0f ? 0f : settings.Sanitized().softness * (lu + ll);
-            r = ClampReach(SoftReach(dl, rMax, soft), rMin, rMax);
+            r = ClampReach(SoftReach(dl, rMax, s.softness * (lu + ll)), rMin, rMax);
 
             // phi is never needed as an angle: cos phi from the law of cosines, sin phi >= 0 from it.
             float cosPhi = lu > 0f ? (lu * lu + r * r - ll * ll) / (2f * lu * r) : 1f;
