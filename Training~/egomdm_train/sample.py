@@ -210,7 +210,11 @@ def _chord(lu, ll, bend_degrees):
 
 def reach_limits(lu: float, ll: float, settings: LimbSettings):
     """``[max(|lu-ll|, 1e-4, chord(maxBend)), min((lu+ll) * maxReach, chord(minBend))]`` as C# ReachLimits."""
-    s = settings.sanitized()
+    return _sanitized_reach_limits(lu, ll, settings.sanitized())
+
+
+def _sanitized_reach_limits(lu: float, ll: float, s: LimbSettings):
+    """``reach_limits`` for settings that are already sanitised (C# SanitizedReachLimits)."""
     lo = max(abs(lu - ll), MIN_REACH, _chord(lu, ll, s.max_bend_degrees))
     hi = min((lu + ll) * s.max_reach, _chord(lu, ll, s.min_bend_degrees))
     return lo, hi
@@ -252,12 +256,12 @@ def solve_limb(p_a, g_parent, offsets, limb: int, mid_target, child_target, g_po
     child_target = np.where(bad, p_a + rest * (lu + ll), child_target)
     bad = ~np.all(np.isfinite(mid_target), axis=-1, keepdims=True)
     mid_target = np.where(bad, p_a + rest * lu, mid_target)
-    lo, hi = reach_limits(lu, ll, settings)
+    st = settings.sanitized()
+    lo, hi = _sanitized_reach_limits(lu, ll, st)
     d = child_target - p_a
     dist = np.linalg.norm(d, axis=-1)
     u, _ = _unit_or(d, rest, DEGENERATE_LENGTH)
-    soft = settings.sanitized().softness * (lu + ll)
-    r = np.maximum(np.minimum(np.maximum(soft_reach(dist, hi, soft), lo), hi), MIN_REACH)
+    r = np.maximum(np.minimum(np.maximum(soft_reach(dist, hi, st.softness * (lu + ll)), lo), hi), MIN_REACH)
     cos_phi = np.clip((lu * lu + r * r - ll * ll) / (2.0 * lu * r), -1.0, 1.0) if lu > 0 else np.ones_like(r)
     sin_phi = np.sqrt(np.maximum(1.0 - cos_phi * cos_phi, 0.0))
     w = mid_target - p_a
@@ -357,7 +361,7 @@ def decode_in_frame(x, origin, yaw, ctrl_pos, ctrl_rot, masks, offsets, ik_setti
             ctrl_t = cpos[:, k] + R.rotate(crot[:, k], x[:, s:s + 3])
             ok = (masks[:, k] > 0.5) & np.all(np.isfinite(cpos[:, k]), axis=-1) & \
                 np.all(np.isfinite(np.asarray(ctrl_rot, dtype=np.float64).reshape(n, 2, 4)[:, k]), axis=-1)
-            w = st.sanitized().target_weight * ok
+            w = st.target_weight * ok
             child_t = np.where(w[:, None] > 0, child_t + w[:, None] * (ctrl_t - child_t), child_t)
             g_pole = R.rotate(glob[:, pa], np.array([0.0, 0.0, -1.0]))
         else:
