@@ -2,18 +2,18 @@
 knowing the truth.
 
     python3 -m egomdm_train.coverage --data Training~/cache/dataset-v2.npz --split heldout \
-        [--pool-stride 4] [--query-stride 8] [--json out.json]
+        [--pool-stride 1] [--query-stride 8] [--json out.json]
 
 Each frame becomes a descriptor: its 22 joints relative to the head joint, in the body's own heading frame
 (the shoulder line's), divided by the body's height. That is the pose a model has to produce once the head is
 known (the decoder anchors the head to the HMD), with where the user faces and the body's size taken out,
-since the training clips come on bodies of every height. For every query frame the nearest training descriptor is looked up twice: over the
-whole body, and over the 8 leg joints alone (a leg pose taken from any training frame, whatever the upper
-body did there). The errors of those nearest poses, scaled back to the query's body, are an oracle's: no
-model sees the truth, so a model that only reproduces training postures cannot beat them, and a split whose
-oracle error is far above a target asks the model to produce postures that nothing in the training data
-shows. They are not a bound on every model (a network can extrapolate between poses), but they measure the
-data's coverage, which is what decides this kind of error.
+since the training clips come on bodies of every height. For every query frame the nearest training
+descriptor is looked up twice: over the whole body, and over the 8 leg joints alone (a leg pose taken from
+any training frame, whatever the upper body did there). The errors of those nearest poses, scaled back to the
+query's body, are an oracle's: no model sees the truth, so a model that only reproduces training postures
+cannot beat them, and a target below them asks for postures that nothing in the training data shows. They
+are not a bound on every model (a network can blend and extrapolate between poses), but they measure the
+data's coverage, which is what limits this kind of error.
 """
 from __future__ import annotations
 
@@ -53,9 +53,11 @@ class PoseIndex:
         self._rows = torch.from_numpy(np.ascontiguousarray(self.pool[:, self.joints].reshape(len(self.pool), -1)))
         self._norms = (self._rows * self._rows).sum(1)
 
-    def nearest(self, query: np.ndarray, chunk: int = 2048) -> np.ndarray:
-        """Index of the nearest pool row (Euclidean over the index's joints) to each descriptor [n, 22, 3]."""
+    def nearest(self, query: np.ndarray, chunk: Optional[int] = None) -> np.ndarray:
+        """Index of the nearest pool row (Euclidean over the index's joints) to each descriptor [n, 22, 3].
+        Queries go in chunks whose distance matrix stays near 256 M floats (1 GB) unless ``chunk`` says."""
         flat = np.ascontiguousarray(np.asarray(query, dtype=np.float32)[:, self.joints].reshape(len(query), -1))
+        chunk = chunk or max(1, (1 << 28) // max(1, len(self._rows)))
         out = np.empty(len(flat), dtype=np.int64)
         for s in range(0, len(flat), chunk):
             q = torch.from_numpy(flat[s:s + chunk])
@@ -74,7 +76,7 @@ def clip_descriptors(data: Dict[str, np.ndarray], clip: int, stride: int) -> np.
     return pose_descriptor(np.asarray(data["joints"][s:s + n:stride]), float(data["clip_height"][clip]))
 
 
-def coverage(data: Dict[str, np.ndarray], split: str = "heldout", pool_stride: int = 4, query_stride: int = 8,
+def coverage(data: Dict[str, np.ndarray], split: str = "heldout", pool_stride: int = 1, query_stride: int = 8,
              clips: Optional[Iterable[int]] = None) -> Dict[str, Dict[str, float]]:
     """Per style of ``split`` (and "all"): frames, the whole-body nearest pose's MPJPE and LPE and the legs-only
     nearest pose's LPE, in cm on the query's body. The pool is every ``pool_stride``-th frame of the training
@@ -111,7 +113,7 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     p = argparse.ArgumentParser(description="Nearest-training-pose errors of a split (Training~/README.md)")
     p.add_argument("--data", required=True, help="dataset cache (.npz)")
     p.add_argument("--split", default="heldout", choices=sorted(SPLITS))
-    p.add_argument("--pool-stride", type=int, default=4, help="every N-th training frame forms the pool")
+    p.add_argument("--pool-stride", type=int, default=1, help="every N-th training frame forms the pool")
     p.add_argument("--query-stride", type=int, default=8, help="every N-th frame of the split is looked up")
     p.add_argument("--json", default=None, help="also write the figures to this file")
     a = p.parse_args(argv)
