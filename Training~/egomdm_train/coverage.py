@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 from typing import Dict, Iterable, Optional, Sequence
 
 import numpy as np
@@ -83,6 +84,8 @@ def coverage(data: Dict[str, np.ndarray], split: str = "heldout", pool_stride: i
     split (all body variants)."""
     split_of = np.asarray(data["clip_split"])
     train = np.nonzero(split_of == SPLITS["train"])[0]
+    if len(train) == 0:
+        raise ValueError("the cache holds no training clips to look poses up in")
     pool = np.concatenate([clip_descriptors(data, c, pool_stride) for c in train])
     whole_body, legs_only = PoseIndex(pool), PoseIndex(pool, B.LOWER)
     chosen = np.nonzero(split_of == SPLITS[split])[0] if clips is None else np.asarray(list(clips))
@@ -119,11 +122,20 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     a = p.parse_args(argv)
     if a.pool_stride < 1 or a.query_stride < 1:
         p.error("strides must be at least 1")
+    if not os.path.isfile(a.data):
+        p.error(f"dataset cache {a.data} not found: build it with "
+                "`python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v2.npz`")
     torch.set_num_threads(1)
     keys = ("joints", "clip_start", "clip_len", "clip_split", "clip_style", "clip_height")
-    with np.load(a.data, mmap_mode="r") as z:
+    with np.load(a.data) as z:
+        missing = [k for k in keys if k not in z.files]
+        if missing:
+            p.error(f"{a.data} is not a dataset cache: it lacks {', '.join(missing)}")
         data = {k: z[k] for k in keys}
+    try:
         rows = coverage(data, a.split, a.pool_stride, a.query_stride)
+    except ValueError as e:
+        p.error(f"{a.data}: {e}")
     print(format_table(rows))
     if a.json:
         with open(a.json, "w", encoding="utf-8") as f:

@@ -1,3 +1,5 @@
+import json
+
 import numpy as np
 import pytest
 
@@ -99,3 +101,23 @@ def test_coverage_reports_each_style_in_centimetres():
     assert rows["all"]["LPE"] == pytest.approx(10.0, abs=1e-3)
     table = CV.format_table(rows)
     assert table.splitlines()[-1].startswith("| all | 32 |")
+
+
+def test_command_prints_the_table_and_refuses_what_it_cannot_read(tmp_path, capsys):
+    path = tmp_path / "cache.npz"
+    np.savez(path, **_cache(np.random.default_rng(7)))
+    out = tmp_path / "cov.json"
+    CV.main(["--data", str(path), "--query-stride", "4", "--json", str(out)])
+    assert "| copy | 8 | 0.00 |" in capsys.readouterr().out
+    assert json.loads(out.read_text())["styles"]["kick"]["LPE_legs_only"] == pytest.approx(20.0, abs=1e-3)
+    np.savez(tmp_path / "other.npz", x=np.zeros(3))
+    for bad, message in (("none.npz", "not found"), ("other.npz", "not a dataset cache")):
+        with pytest.raises(SystemExit):
+            CV.main(["--data", str(tmp_path / bad)])
+        assert message in capsys.readouterr().err
+    only_heldout = dict(_cache(np.random.default_rng(8)))
+    only_heldout["clip_split"] = np.ones_like(only_heldout["clip_split"])
+    np.savez(tmp_path / "heldout.npz", **only_heldout)
+    with pytest.raises(SystemExit):
+        CV.main(["--data", str(tmp_path / "heldout.npz")])
+    assert "no training clips" in capsys.readouterr().err
