@@ -20,7 +20,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
-from typing import Dict, Iterable, Optional, Sequence
+from typing import Dict, Optional, Sequence
 
 import numpy as np
 import torch
@@ -49,9 +49,11 @@ class PoseIndex:
     """Pool descriptors [m, 22, 3] prepared once for nearest-row lookups over a subset of the joints."""
 
     def __init__(self, pool: np.ndarray, joints: Optional[Sequence[int]] = None):
-        self.pool = np.asarray(pool, dtype=np.float32)
+        self.pool = np.ascontiguousarray(pool, dtype=np.float32)
         self.joints = list(range(self.pool.shape[1])) if joints is None else list(joints)
-        self._rows = torch.from_numpy(np.ascontiguousarray(self.pool[:, self.joints].reshape(len(self.pool), -1)))
+        # over every joint the rows are a view of the pool (2 M training frames are 550 MB), else a copy
+        rows = self.pool if joints is None else self.pool[:, self.joints]
+        self._rows = torch.from_numpy(np.ascontiguousarray(rows.reshape(len(self.pool), -1)))
         self._norms = (self._rows * self._rows).sum(1)
 
     def nearest(self, query: np.ndarray, chunk: Optional[int] = None) -> np.ndarray:
@@ -77,8 +79,8 @@ def clip_descriptors(data: Dict[str, np.ndarray], clip: int, stride: int) -> np.
     return pose_descriptor(np.asarray(data["joints"][s:s + n:stride]), float(data["clip_height"][clip]))
 
 
-def coverage(data: Dict[str, np.ndarray], split: str = "heldout", pool_stride: int = 1, query_stride: int = 8,
-             clips: Optional[Iterable[int]] = None) -> Dict[str, Dict[str, float]]:
+def coverage(data: Dict[str, np.ndarray], split: str = "heldout", pool_stride: int = 1,
+             query_stride: int = 8) -> Dict[str, Dict[str, float]]:
     """Per style of ``split`` (and "all"): frames, the whole-body nearest pose's MPJPE and LPE and the legs-only
     nearest pose's LPE, in cm on the query's body. The pool is every ``pool_stride``-th frame of the training
     split (all body variants)."""
@@ -88,9 +90,8 @@ def coverage(data: Dict[str, np.ndarray], split: str = "heldout", pool_stride: i
         raise ValueError("the cache holds no training clips to look poses up in")
     pool = np.concatenate([clip_descriptors(data, c, pool_stride) for c in train])
     whole_body, legs_only = PoseIndex(pool), PoseIndex(pool, B.LOWER)
-    chosen = np.nonzero(split_of == SPLITS[split])[0] if clips is None else np.asarray(list(clips))
     sums: Dict[str, np.ndarray] = {}
-    for c in chosen:
+    for c in np.nonzero(split_of == SPLITS[split])[0]:
         q = clip_descriptors(data, int(c), query_stride)
         if len(q) == 0:
             continue
