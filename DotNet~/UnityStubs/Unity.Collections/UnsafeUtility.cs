@@ -3,7 +3,7 @@ using System;
 
 namespace Unity.Collections.LowLevel.Unsafe
 {
-    public static class UnsafeUtility
+    public static partial class UnsafeUtility
     {
         public static ref T As<U, T>(ref U from) => throw new NotSupportedException();
     }

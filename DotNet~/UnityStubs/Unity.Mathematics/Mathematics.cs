@@ -1,7 +1,7 @@
 // Stand-ins for Unity.Mathematics (a package the API database lacks: see package-api.txt for the sources).
 namespace Unity.Mathematics
 {
-    public struct float3
+    public partial struct float3
     {
         public float x;
         public float y;
@@ -10,7 +10,7 @@ namespace Unity.Mathematics
         public float3(float x, float y, float z) { this.x = x; this.y = y; this.z = z; }
     }
 
-    public struct float4
+    public partial struct float4
     {
         public float x;
         public float y;
@@ -20,7 +20,7 @@ namespace Unity.Mathematics
         public float4(float x, float y, float z, float w) { this.x = x; this.y = y; this.z = z; this.w = w; }
     }
 
-    public struct quaternion
+    public partial struct quaternion
     {
         public float4 value;
 

@@ -14,11 +14,11 @@ namespace UnityEngine.XR
         RightHand = 5,
     }
 
-    public struct InputFeatureUsage<T>
+    public partial struct InputFeatureUsage<T>
     {
     }
 
-    public struct InputDevice
+    public partial struct InputDevice
     {
         public bool isValid => throw new NotSupportedException();
 
@@ -27,12 +27,12 @@ namespace UnityEngine.XR
         public bool TryGetFeatureValue(InputFeatureUsage<Quaternion> usage, out Quaternion value) => throw new NotSupportedException();
     }
 
-    public static class InputDevices
+    public static partial class InputDevices
     {
         public static InputDevice GetDeviceAtXRNode(XRNode node) => throw new NotSupportedException();
     }
 
-    public static class CommonUsages
+    public static partial class CommonUsages
     {
         public static InputFeatureUsage<bool> isTracked;
         public static InputFeatureUsage<Vector3> devicePosition;

@@ -4,7 +4,7 @@ using System;
 
 namespace UnityEngine
 {
-    public struct Vector3
+    public partial struct Vector3
     {
         public float x;
         public float y;
@@ -13,7 +13,7 @@ namespace UnityEngine
         public Vector3(float x, float y, float z) { this.x = x; this.y = y; this.z = z; }
     }
 
-    public struct Quaternion
+    public partial struct Quaternion
     {
         public float x;
         public float y;
@@ -25,36 +25,36 @@ namespace UnityEngine
         public static Quaternion identity => new Quaternion(0f, 0f, 0f, 1f);
     }
 
-    public class Object
+    public partial class Object
     {
         protected Object() { }
 
         public static void DestroyImmediate(Object obj) => throw new NotSupportedException();
     }
 
-    public sealed class GameObject : Object
+    public sealed partial class GameObject : Object
     {
         public GameObject(string name) => throw new NotSupportedException();
 
         public T AddComponent<T>() where T : Component => throw new NotSupportedException();
     }
 
-    public class Component : Object
+    public partial class Component : Object
     {
         protected Component() { }
     }
 
-    public class Behaviour : Component
+    public partial class Behaviour : Component
     {
         protected Behaviour() { }
     }
 
-    public class MonoBehaviour : Behaviour
+    public partial class MonoBehaviour : Behaviour
     {
         protected MonoBehaviour() { }
     }
 
-    public class Transform : Component
+    public partial class Transform : Component
     {
         protected Transform() { }
 
@@ -63,24 +63,24 @@ namespace UnityEngine
         public Vector3 TransformPoint(Vector3 position) => throw new NotSupportedException();
     }
 
-    public static class Time
+    public static partial class Time
     {
         public static double unscaledTimeAsDouble => throw new NotSupportedException();
     }
 
     [AttributeUsage(AttributeTargets.Class)]
-    public sealed class AddComponentMenu : Attribute
+    public sealed partial class AddComponentMenu : Attribute
     {
         public AddComponentMenu(string menuName) { }
     }
 
     [AttributeUsage(AttributeTargets.Class)]
-    public sealed class DisallowMultipleComponent : Attribute
+    public sealed partial class DisallowMultipleComponent : Attribute
     {
     }
 
     [AttributeUsage(AttributeTargets.Field)]
-    public sealed class TooltipAttribute : Attribute
+    public sealed partial class TooltipAttribute : Attribute
     {
         public TooltipAttribute(string tooltip) { }
     }
