@@ -11,7 +11,15 @@ namespace EgoMDM.Core
     /// Everything is allocated in the constructor; <see cref="AddSample"/>, <see cref="Update"/> and
     /// <see cref="Sample"/> allocate nothing. Not thread-safe: one tracker per avatar.
     /// <para>Bad input, each with a fixed behaviour (counted in <see cref="Counters"/>):
-    /// a sample with a NaN or infinite value is dropped and its device is untracked at the next tick;
+    /// a sample with a NaN or infinite value, or a physically impossible one (a position farther than
+    /// <see cref="MaxPositionMagnitude"/> from the origin, a timestamp beyond <see cref="MaxTimestampMagnitude"/>),
+    /// is dropped and its device is untracked at the next tick;
+    /// a sample dated more than <see cref="MaxSampleLead"/> ahead of the newest sample of any device is dropped
+    /// (one glitched clock reading must not make every later sample look late and hide a teleport); if
+    /// <see cref="FutureConfirmSamples"/> such samples of one device arrive in a row, each within
+    /// <see cref="MaxSampleLead"/> of the one before, the device's clock really jumped (the app was paused) and the
+    /// last one is accepted, re-anchoring that device (the others follow without delay, as they are no longer
+    /// ahead); the first sample of a tracker has nothing to be ahead of and is taken as it is;
     /// a zero quaternion is replaced by the device's previous rotation (identity before any);
     /// a timestamp that repeats its device's newest, or goes back to or before the newest tick already run, is
     /// dropped (older samples that arrive late but before their tick are used);
@@ -27,6 +35,20 @@ namespace EgoMDM.Core
     {
         const int DeviceCount = DevicePose.DeviceCount;
 
+        /// <summary>Farthest a tracked device can be from the tracking origin (m): a play area, a building, a
+        /// city block, not a float overflow. Positions beyond it are corrupt and are dropped.</summary>
+        public const float MaxPositionMagnitude = 1e4f;
+        /// <summary>Largest timestamp magnitude accepted (s): Unix time in seconds has room for centuries;
+        /// beyond it tick arithmetic in double loses the 60 Hz grid.</summary>
+        public const double MaxTimestampMagnitude = 1e10;
+        /// <summary>How far ahead of the newest sample (of any device) a sample may be dated (s). Devices share
+        /// one clock and report within a frame of each other; a device that resumes after a gap is still
+        /// behind the devices that kept reporting.</summary>
+        public const double MaxSampleLead = 1.0;
+        /// <summary>Consecutive, mutually consistent samples of one device dated beyond
+        /// <see cref="MaxSampleLead"/> after which the jump is believed.</summary>
+        public const int FutureConfirmSamples = 3;
+
         readonly MotionSampler _sampler;
         readonly DeviceResampler _resampler = new DeviceResampler();
         readonly float[] _cond = new float[ConditionLayout.Size];
@@ -38,6 +60,8 @@ namespace EgoMDM.Core
         readonly Vec3[] _lastPosition = new Vec3[DeviceCount];
         readonly bool[] _hasSample = new bool[DeviceCount];
         readonly bool[] _invalidNextTick = new bool[DeviceCount];
+        readonly int[] _aheadCount = new int[DeviceCount];
+        readonly double[] _aheadTime = new double[DeviceCount];
 
         BodyTrackerSettings _settings;
         SignalBuilder _signals;
@@ -143,6 +167,7 @@ namespace EgoMDM.Core
                 _lastPosition[d] = Vec3.Zero;
                 _hasSample[d] = false;
                 _invalidNextTick[d] = false;
+                _aheadCount[d] = 0;
             }
             _headLost = false;
             _teleportPending = false;
@@ -157,6 +182,18 @@ namespace EgoMDM.Core
             {
                 _counters.droppedNonFinite++;
                 _invalidNextTick[d] = true;
+                return false;
+            }
+            if (!(System.Math.Abs(sample.timestamp) <= MaxTimestampMagnitude)
+                || !(sample.position.LengthSquared <= MaxPositionMagnitude * MaxPositionMagnitude))
+            {
+                _counters.droppedOutOfRange++;
+                _invalidNextTick[d] = true;
+                return false;
+            }
+            if (IsFarAhead(d, sample.timestamp))
+            {
+                _counters.droppedAhead++;
                 return false;
             }
             // Within a frame samples may arrive in any order; only a repeat, or a sample older than a tick already
@@ -202,6 +239,25 @@ namespace EgoMDM.Core
             _resampler.Add(device, s);
             _counters.acceptedSamples++;
             return true;
+        }
+
+        /// <summary>Whether a sample is dated too far ahead to be believed yet (see the class remarks).</summary>
+        bool IsFarAhead(int d, double timestamp)
+        {
+            double newest = _lastTimestamp[0];
+            for (int i = 1; i < DeviceCount; i++) newest = System.Math.Max(newest, _lastTimestamp[i]);
+            // Before any sample (newest is negative infinity) nothing is ahead.
+            if (!(timestamp - MaxSampleLead > newest) || double.IsNegativeInfinity(newest))
+            {
+                _aheadCount[d] = 0;
+                return false;
+            }
+            bool follows = _aheadCount[d] > 0 && timestamp > _aheadTime[d] && timestamp - _aheadTime[d] <= MaxSampleLead;
+            _aheadCount[d] = follows ? _aheadCount[d] + 1 : 1;
+            _aheadTime[d] = timestamp;
+            if (_aheadCount[d] < FutureConfirmSamples) return true;
+            _aheadCount[d] = 0;
+            return false;
         }
 
         /// <summary>

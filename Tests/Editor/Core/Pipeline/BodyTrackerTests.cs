@@ -293,6 +293,83 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void AFutureDatedSampleIsDroppedAndTheTeleportAfterItIsDetected()
+        {
+            var tracker = Create();
+            for (int i = 0; i < 20; i++) { Feed(tracker, i * Dt, Walk(i * Dt)); tracker.Update(i * Dt); }
+            double glitch = 19 * Dt + 60.0;
+            Assert.IsFalse(tracker.AddSample(Device.Head, new DevicePose(Walk(20 * Dt), Facing, true, glitch)), "60 s ahead");
+            Assert.AreEqual(1, tracker.Counters.droppedAhead);
+            for (int i = 20; i < 25; i++) { Feed(tracker, i * Dt, Walk(i * Dt)); tracker.Update(i * Dt); }
+            Assert.AreEqual(0, tracker.Counters.droppedOutOfOrder, "later samples are not late arrivals");
+            double t = 25 * Dt;
+            Feed(tracker, t, Walk(t) + new Vec3(50f, 0f, 0f));
+            tracker.Update(t);
+            Assert.AreEqual(1, tracker.Counters.teleports, "the 50 m jump is a teleport");
+            Assert.AreEqual(Anchor(Walk(t)).x + 50f, HeadOf(tracker.CurrentPose).x, 1e-3, "the body is at the new place");
+            Assert.AreEqual(1, tracker.Counters.droppedAhead);
+        }
+
+        [Test]
+        public void AClockThatReallyJumpsIsFollowedAfterItIsConfirmed()
+        {
+            var tracker = Create();
+            for (int i = 0; i < 10; i++) { Feed(tracker, i * Dt, Walk(i * Dt)); tracker.Update(i * Dt); }
+            // The app was paused for 30 s: every device resumes 30 s later.
+            const int resume = 9 + 30 * 60;
+            for (int k = 0; k < 6; k++)
+            {
+                double t = (resume + k) / 60.0;
+                bool accepted = tracker.AddSample(Device.Head, new DevicePose(Walk(t), Facing, true, t));
+                Assert.AreEqual(k >= BodyTracker.FutureConfirmSamples - 1, accepted, "head sample " + k);
+                tracker.AddSample(Device.LeftController, new DevicePose(Walk(t) + new Vec3(-0.3f, -0.4f, 0.2f), Quat.Identity, true, t));
+                tracker.AddSample(Device.RightController, new DevicePose(Walk(t) + new Vec3(0.3f, -0.4f, 0.2f), Quat.Identity, true, t));
+                tracker.Update(t);
+            }
+            Assert.AreEqual(3 * (BodyTracker.FutureConfirmSamples - 1), tracker.Counters.droppedAhead,
+                "each device loses the samples before the jump was confirmed, the controllers follow the head");
+            double last = (resume + 5) / 60.0;
+            Assert.AreEqual(last, tracker.CurrentTime, 1e-6);
+            Assert.AreEqual(Anchor(Walk(last)).x, HeadOf(tracker.CurrentPose).x, 1e-4, "ticks follow the new clock");
+            Assert.AreEqual(1f, tracker.LastCondition[ConditionLayout.LeftMask]);
+        }
+
+        [Test]
+        public void ImpossiblePositionsAndTimestampsAreDroppedLikeNonFiniteOnes()
+        {
+            var tracker = Create();
+            for (int i = 0; i < 10; i++) { Feed(tracker, i * Dt, Walk(i * Dt)); tracker.Update(i * Dt); }
+            double t = 10 * Dt;
+            Feed(tracker, t, Walk(t), leftOn: false);
+            Assert.IsFalse(tracker.AddSample(Device.LeftController, new DevicePose(new Vec3(1e30f, 0f, 0f), Quat.Identity, true, t)));
+            tracker.Update(t);
+            Assert.AreEqual(1, tracker.Counters.droppedOutOfRange);
+            Assert.AreEqual(0f, tracker.LastCondition[ConditionLayout.LeftMask], "untracked at the tick of the bad sample");
+            t = 11 * Dt;
+            Feed(tracker, t, Walk(t));
+            tracker.Update(t);
+            Assert.AreEqual(1f, tracker.LastCondition[ConditionLayout.LeftMask], "tracked again at the next tick");
+
+            // Just inside the bound is a (far) place, not corruption; just outside it is dropped.
+            float bound = BodyTracker.MaxPositionMagnitude;
+            Assert.IsTrue(tracker.AddSample(Device.RightController, new DevicePose(new Vec3(0f, 0f, 0.99f * bound), Quat.Identity, true, 12 * Dt)));
+            Assert.IsFalse(tracker.AddSample(Device.RightController, new DevicePose(new Vec3(0f, -1.01f * bound, 0f), Quat.Identity, true, 12.5 * Dt)));
+            Assert.IsFalse(tracker.AddSample(Device.Head, new DevicePose(Walk(t), Facing, true, 1e300)));
+            Assert.IsFalse(tracker.AddSample(Device.Head, new DevicePose(Walk(t), Facing, true, -1e300)));
+            Assert.AreEqual(4, tracker.Counters.droppedOutOfRange);
+            Assert.AreEqual(0, tracker.Counters.droppedNonFinite);
+
+            BodyPose before = tracker.CurrentPose;
+            t = 12 * Dt;
+            tracker.AddSample(Device.Head, new DevicePose(new Vec3(2e4f, 1.6f, 0f), Facing, true, t));
+            tracker.Update(t);
+            Assert.AreEqual(1, tracker.Counters.heldTicks, "a head beyond the bound holds the pose");
+            Assert.AreEqual(before.Position(0), tracker.CurrentPose.Position(0));
+            Assert.AreEqual(0, tracker.Counters.teleports, "a corrupt position is no teleport");
+            AssertFinite(tracker.CurrentPose);
+        }
+
+        [Test]
         public void SmallJumpsAreNotTeleports()
         {
             var tracker = Create();
