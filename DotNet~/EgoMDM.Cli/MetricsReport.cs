@@ -76,7 +76,7 @@ namespace EgoMDM.Cli
         }
 
         public static string Json(IReadOnlyList<Row> rows, Row overall, string model, int steps, string masking, ulong seed,
-            float footPlant, float legSoftness)
+            float footPlant, float legSoftness, IReadOnlyList<(string file, string reason)> failed = null)
         {
             using var stream = new MemoryStream();
             using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true }))
@@ -94,6 +94,17 @@ namespace EgoMDM.Cli
                 w.WriteEndArray();
                 w.WritePropertyName("overall");
                 WriteRow(w, overall);
+                w.WritePropertyName("failed");
+                w.WriteStartArray();
+                if (failed != null)
+                    foreach ((string file, string reason) in failed)
+                    {
+                        w.WriteStartObject();
+                        w.WriteString("file", file);
+                        w.WriteString("reason", reason);
+                        w.WriteEndObject();
+                    }
+                w.WriteEndArray();
                 w.WriteEndObject();
             }
             return Encoding.UTF8.GetString(stream.ToArray());
@@ -126,6 +137,8 @@ namespace EgoMDM.Cli
             w.WriteNumber("teleports", c.teleports);
             w.WriteNumber("dropped_non_finite", c.droppedNonFinite);
             w.WriteNumber("dropped_out_of_order", c.droppedOutOfOrder);
+            w.WriteNumber("dropped_out_of_range", c.droppedOutOfRange);
+            w.WriteNumber("dropped_ahead", c.droppedAhead);
             w.WriteNumber("zero_rotations", c.zeroRotations);
             w.WriteEndObject();
             w.WriteEndObject();
@@ -137,6 +150,8 @@ namespace EgoMDM.Cli
             acceptedSamples = a.acceptedSamples + b.acceptedSamples,
             droppedNonFinite = a.droppedNonFinite + b.droppedNonFinite,
             droppedOutOfOrder = a.droppedOutOfOrder + b.droppedOutOfOrder,
+            droppedOutOfRange = a.droppedOutOfRange + b.droppedOutOfRange,
+            droppedAhead = a.droppedAhead + b.droppedAhead,
             zeroRotations = a.zeroRotations + b.zeroRotations,
             teleports = a.teleports + b.teleports,
             heldTicks = a.heldTicks + b.heldTicks,

@@ -8,16 +8,26 @@ namespace EgoMDM.Cli
     /// recording order, ticks on the ground truth's frame times (so every prediction has its truth), each tick run
     /// once the samples that bracket it have arrived (one tick of look-ahead, the latency of a live system).
     /// Evaluation masking clears the controllers' tracked flags on the masked frames before the tracker sees them.
+    /// A sample dated far ahead of the stream (<see cref="BodyTracker.MaxSampleLead"/>) is delivered in its place
+    /// in the recording, when it arrived, rather than held back until its date (which would hold back every
+    /// sample after it); the tracker then drops it unless the samples after it confirm the jump.
+    /// A session longer than <see cref="MaxSpanSeconds"/> is refused before anything is allocated.
     /// </summary>
     public static class SessionReconstructor
     {
         const double Lookahead = 1.0 / 60.0;
+
+        /// <summary>Longest session replayed (s): longer than any real VR session (a long one is 1 to 2 hours),
+        /// short enough that its per-frame arrays stay near a gigabyte. A longer span is a corrupt timestamp
+        /// (one sample at 1e9 s would otherwise ask for billions of frames).</summary>
+        public const double MaxSpanSeconds = 6 * 3600;
 
         /// <param name="seed">seeds both the evaluation mask and the diffusion noise of this session, as the
         /// trainer's evaluate does per clip (it passes its --seed plus the clip's index)</param>
         public static Reconstruction Run(string name, Session session, BodyTracker tracker, MaskingMode masking, ulong seed,
             params MetricAccumulator[] metrics)
         {
+            CheckTimeSpan(name, session);
             BodyShape shape = ShapeOf(session);
             tracker.Reset(seed);
             tracker.SetShape(shape);
@@ -47,13 +57,14 @@ namespace EgoMDM.Cli
             foreach (MetricAccumulator m in metrics) m.BeginSequence();
             DeviceSample[] samples = session.samples;
             int next = 0;
+            double newest = double.NegativeInfinity;
             var last = new DevicePose[3];
             Span<Vec3> pred = stackalloc Vec3[Skeleton.JointCount];
             Span<Quat> local = stackalloc Quat[Skeleton.JointCount];
             for (int f = 0; f < frames; f++)
             {
                 double t = times[f];
-                while (next < samples.Length && samples[next].pose.timestamp <= t + Lookahead)
+                while (next < samples.Length && ArrivalOf(samples[next].pose.timestamp, newest) <= t + Lookahead)
                 {
                     DeviceSample s = samples[next++];
                     if (s.device < 0 || s.device > 2) continue;
@@ -63,7 +74,7 @@ namespace EgoMDM.Cli
                         int frame = FrameOf(pose.timestamp, times[0], frames);
                         if (!(s.device == 1 ? left[frame] : right[frame])) pose.isTracked = false;
                     }
-                    tracker.AddSample((Device)s.device, pose);
+                    if (tracker.AddSample((Device)s.device, pose)) newest = Math.Max(newest, pose.timestamp);
                     last[s.device] = pose;
                     if (s.device == 0 && f == 0) rec.FirstHeadRotation = pose.rotation;
                 }
@@ -85,6 +96,41 @@ namespace EgoMDM.Cli
             }
             rec.Counters = tracker.Counters;
             return rec;
+        }
+
+        /// <summary>When a recorded sample reaches the tracker: at its date, unless that is far ahead of every
+        /// sample accepted so far (then it arrived with them, and only its date is wrong).</summary>
+        static double ArrivalOf(double timestamp, double newest) =>
+            !double.IsNegativeInfinity(newest) && !(timestamp - BodyTracker.MaxSampleLead <= newest) ? newest : timestamp;
+
+        /// <summary>
+        /// Refuses (exit code 2) a session whose frames, or without ground truth whose head samples, span more
+        /// than <see cref="MaxSpanSeconds"/>: the replay has a tick per 1/60 s of that span.
+        /// </summary>
+        public static void CheckTimeSpan(string name, Session session)
+        {
+            double first = double.PositiveInfinity, lastT = double.NegativeInfinity;
+            string what;
+            if (session.HasGroundTruth)
+            {
+                what = "ground-truth frames";
+                foreach (double t in session.frameTimes) { first = Math.Min(first, t); lastT = Math.Max(lastT, t); }
+            }
+            else
+            {
+                what = "head samples";
+                foreach (DeviceSample s in session.samples)
+                {
+                    if (s.device != 0) continue;
+                    first = Math.Min(first, s.pose.timestamp);
+                    lastT = Math.Max(lastT, s.pose.timestamp);
+                }
+                if (double.IsPositiveInfinity(first)) return; // no head sample: nothing to replay, said elsewhere
+            }
+            double span = lastT - first;
+            if (span <= MaxSpanSeconds) return;
+            throw CliError.Input(FormattableString.Invariant(
+                $"{name}: its {what} span {span:G4} s (t = {first:G6} to {lastT:G6}), more than the {MaxSpanSeconds / 3600:0} h a session may last; a timestamp is corrupt. Cut the session, or record it again."));
         }
 
         static int FrameOf(double time, double origin, int frames)

@@ -35,6 +35,14 @@ namespace EgoMDM.Cli
             if (!Directory.Exists(sessionsDir))
                 throw CliError.Input($"{sessionsDir}: sample sessions not found; pass --sessions DIR, or make some: cd Training~ && python3 -m egomdm_train.make_sessions --bvh FILE.bvh --out DIR");
             List<string> files = SessionFiles.Expand(new[] { sessionsDir });
+            var planned = new List<(string label, string path)>();
+            foreach (string file in files)
+                foreach (string suffix in new[] { ".bvh", ".truth.bvh", ".png" })
+                    planned.Add(($"the output of {file}", Path.Combine(outDir, SessionFiles.NameOf(file) + suffix)));
+            planned.Add(("the metrics", Path.Combine(outDir, "metrics.json")));
+            var inputs = new List<string>(files);
+            inputs.AddRange(OverwriteGuard.ModelFiles(ModelLoader.FolderOf(opt.Model)));
+            OverwriteGuard.Check("demo", planned, inputs);
             using OnnxMotionModel model = ModelLoader.Load(opt.Model);
             BodyTracker tracker = opt.CreateTracker(model);
             int k = opt.EffectiveSteps(model);
@@ -48,14 +56,25 @@ namespace EgoMDM.Cli
             var perSession = new MetricAccumulator();
             var totals = new TrackerCounters();
             var written = new List<string>();
+            var failures = new SessionFailures();
             for (int index = 0; index < files.Count; index++)
             {
                 string file = files[index];
-                SessionReadResult read = SessionFiles.Read(file);
                 string name = SessionFiles.NameOf(file);
                 perSession.Clear();
                 var clock = System.Diagnostics.Stopwatch.StartNew();
-                Reconstruction rec = SessionReconstructor.Run(name, read.Session, tracker, masking, opt.Seed + (ulong)index, perSession, overall);
+                SessionReadResult read;
+                Reconstruction rec;
+                try
+                {
+                    read = SessionFiles.Read(file);
+                    rec = SessionReconstructor.Run(name, read.Session, tracker, masking, opt.Seed + (ulong)index, perSession, overall);
+                }
+                catch (CliError e) when (e.Code == ExitCode.Input)
+                {
+                    failures.Add(file, e);
+                    continue;
+                }
                 double seconds = clock.Elapsed.TotalSeconds;
                 if (rec.Frames == 0) { Console.Error.WriteLine($"skipped {file}: no head samples."); continue; }
                 string bvh = Path.Combine(outDir, name + ".bvh");
@@ -82,12 +101,12 @@ namespace EgoMDM.Cli
                 IAnsiConsole console = Terminal.Out();
                 console.Write(MetricsReport.Table(rows, all, $"EgoMDM demo, K = {k}, masking {ControllerMasking.Name(masking)}", console.Profile.Width));
                 string json = Path.Combine(outDir, "metrics.json");
-                File.WriteAllText(json, MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness));
+                File.WriteAllText(json, MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness, failures.Items));
                 written.Add(json);
             }
             Console.Out.WriteLine("wrote:");
             foreach (string w in written) Console.Out.WriteLine("  " + w);
-            return ExitCode.Ok;
+            return failures.Report(Console.Error, "demo", files.Count);
         }
     }
 }

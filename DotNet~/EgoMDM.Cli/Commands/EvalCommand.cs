@@ -34,12 +34,15 @@ namespace EgoMDM.Cli
             var overall = new MetricAccumulator();
             var totals = new TrackerCounters();
             var perSession = new MetricAccumulator();
+            var failures = new SessionFailures();
             int skipped = 0;
             int index = 0;
             void EvaluateOne(string file)
             {
                 ulong seed = opt.Seed + (ulong)index++;
-                SessionReadResult read = SessionFiles.Read(file);
+                SessionReadResult read;
+                try { read = SessionFiles.Read(file); }
+                catch (CliError e) when (e.Code == ExitCode.Input) { failures.Add(file, e); return; }
                 if (!read.Session.HasGroundTruth)
                 {
                     Console.Error.WriteLine($"skipped {file}: no ground truth to compare with.");
@@ -47,8 +50,11 @@ namespace EgoMDM.Cli
                     return;
                 }
                 perSession.Clear();
-                // Overall numbers are means over all terms of all sessions (not of per-session means).
-                Reconstruction rec = SessionReconstructor.Run(SessionFiles.NameOf(file), read.Session, tracker, masking, seed, perSession, overall);
+                // Overall numbers are means over all terms of all sessions (not of per-session means). A session
+                // refused by the replay is refused before it adds anything to them.
+                Reconstruction rec;
+                try { rec = SessionReconstructor.Run(SessionFiles.NameOf(file), read.Session, tracker, masking, seed, perSession, overall); }
+                catch (CliError e) when (e.Code == ExitCode.Input) { failures.Add(file, e); return; }
                 rows.Add(new MetricsReport.Row { Name = rec.Name, Metrics = perSession.Result(), Counters = rec.Counters });
                 totals = MetricsReport.Sum(totals, rec.Counters);
             }
@@ -76,18 +82,22 @@ namespace EgoMDM.Cli
                     EvaluateOne(files[i]);
                 }
             }
-            if (rows.Count == 0) throw CliError.Input("eval: none of the sessions has ground truth (BODY frames); nothing to evaluate.");
+            if (rows.Count == 0)
+            {
+                if (failures.Count > 0) return failures.Report(Console.Error, "eval", files.Count);
+                throw CliError.Input("eval: none of the sessions has ground truth (BODY frames); nothing to evaluate.");
+            }
             var all = new MetricsReport.Row { Name = "all", Metrics = overall.Result(), Counters = totals };
             int k = opt.EffectiveSteps(model);
             if (json)
-                Console.Out.WriteLine(MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness));
+                Console.Out.WriteLine(MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness, failures.Items));
             else
             {
                 IAnsiConsole console = Terminal.Out();
                 console.Write(MetricsReport.Table(rows, all, $"EgoMDM, K = {k}, masking {ControllerMasking.Name(masking)}, {rows.Count} session(s)", console.Profile.Width));
                 if (skipped > 0) Console.Out.WriteLine($"{skipped} session(s) without ground truth skipped.");
             }
-            return ExitCode.Ok;
+            return failures.Report(Console.Error, "eval", files.Count);
         }
     }
 }

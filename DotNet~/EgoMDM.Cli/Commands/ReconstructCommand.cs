@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.IO;
 using EgoMDM.Core;
 using EgoMDM.Onnx;
@@ -27,6 +28,10 @@ namespace EgoMDM.Cli
             MaskingMode masking = ControllerMasking.Parse(cl.String("masking", "none"));
             TrackerOptions opt = TrackerOptions.From("reconstruct", cl);
             string path = cl.Positionals[0];
+            string png = cl.String("png");
+            var inputs = new List<string> { path };
+            inputs.AddRange(OverwriteGuard.ModelFiles(ModelLoader.FolderOf(opt.Model)));
+            OverwriteGuard.Check("reconstruct", new[] { ("--out", outPath), ("--png", png) }, inputs);
             if (!File.Exists(path)) throw CliError.Input($"{path}: no such session file.");
             SessionReadResult read = SessionFiles.Read(path);
             using OnnxMotionModel model = ModelLoader.Load(opt.Model);
@@ -36,7 +41,6 @@ namespace EgoMDM.Cli
             if (rec.Frames == 0) throw CliError.Input($"{path}: the session has no head samples to reconstruct.");
             Outputs.WriteBvh(outPath, rec);
             Console.Out.WriteLine($"{outPath}: {rec.Frames} frames ({rec.Frames / 60.0:0.00} s), K = {opt.EffectiveSteps(model)}");
-            string png = cl.String("png");
             if (!string.IsNullOrEmpty(png))
             {
                 Outputs.WriteFilmstrip(png, rec, read.Session, $"{rec.Name}  K={opt.EffectiveSteps(model)}");
