@@ -119,6 +119,21 @@ namespace EgoMDM.Runtime.Tests
             StringAssert.Contains("ground-truth frames span", error.Message);
         }
 
+        [Test]
+        public void AFutureDatedHeadSampleIsDroppedWithoutHoldingBackTheReplay()
+        {
+            // Head sample 30 of 90 dated a minute ahead: delivered in its place, dropped by the tracker, and the
+            // samples after it still reach their ticks (held back until its date they would leave the head gone).
+            string session = Craft(PathOf("future.egosession"), 90, withTruth: true, headTime: i => i == 30 ? 60.0 + i / 60.0 : i / 60.0);
+            int rc = Run(out string o, out string e, "eval", session, "--model", _model.Path, "--steps", "1", "--json");
+            Assert.AreEqual(ExitCode.Ok, rc, e);
+            using var doc = System.Text.Json.JsonDocument.Parse(o);
+            var tracker = doc.RootElement.GetProperty("overall").GetProperty("tracker");
+            Assert.AreEqual(1, tracker.GetProperty("dropped_ahead").GetInt64());
+            Assert.AreEqual(0, tracker.GetProperty("held_ticks").GetInt64(), "the head never went missing");
+            Assert.AreEqual(90, tracker.GetProperty("ticks").GetInt64());
+        }
+
         // ---- batches with a bad file ---------------------------------------------------------------------------------
 
         string BatchFolder(string name)
