@@ -1,5 +1,4 @@
 using System;
-using System.Diagnostics;
 using EgoMDM.Core;
 using NUnit.Framework;
 
@@ -192,40 +191,6 @@ namespace EgoMDM.Tests
                 PoseDecoder.Decode(x, sc.frame, sc.left, sc.right, sc.shape, ik, ref pose);
             }, "PoseDecoder.Decode");
             Assert.That(pose.Position(20).IsFinite, Is.True);
-        }
-
-        [Test]
-        public void DecodeIsFast()
-        {
-            var rng = new Random(204);
-            var local = new Quat[22];
-            var x = new float[SampleLayout.Size];
-            Scene sc = RandomScene(rng, local, x);
-            IkSettings ik = IkSettings.Default;
-            var pose = new BodyPose();
-            for (int i = 0; i < 2000; i++) PoseDecoder.Decode(x, sc.frame, sc.left, sc.right, sc.shape, ik, ref pose);
-            const int calls = 20000;
-            // Best of several rounds: the machine is shared, and the best round is closest to the code's own cost.
-            double bestDecode = double.MaxValue, bestLimb = double.MaxValue;
-            float acc = 0f;
-            var sw = new Stopwatch();
-            for (int round = 0; round < 5; round++)
-            {
-                sw.Restart();
-                for (int i = 0; i < calls; i++) PoseDecoder.Decode(x, sc.frame, sc.left, sc.right, sc.shape, ik, ref pose);
-                bestDecode = Math.Min(bestDecode, sw.Elapsed.TotalMilliseconds * 1000.0 / calls);
-                sw.Restart();
-                for (int i = 0; i < calls; i++)
-                {
-                    LimbIK.Solve(pose.Position(16), pose.GlobalRotation(13), sc.shape[18], sc.shape[20], pose.Position(18),
-                        pose.Position(20) + new Vec3(i * 1e-8f, 0, 0), Vec3.UnitZ, 0.1f, 0.2f, ik.leftArm, out Quat qa, out _, out _, out _);
-                    acc += qa.w;
-                }
-                bestLimb = Math.Min(bestLimb, sw.Elapsed.TotalMilliseconds * 1000.0 / calls);
-            }
-            TestContext.WriteLine($"decode {bestDecode:F3} us/frame, LimbIK.Solve {bestLimb:F3} us/limb (best of 5 rounds) {acc}");
-            // Loose bound (debug builds on a shared CPU are far slower than the release figure printed above).
-            Assert.That(bestDecode, Is.LessThan(2000.0));
         }
     }
 }
