@@ -14,8 +14,9 @@ namespace EgoMDM.Core
 
         /// <summary>How far the torso moves so that its head joint meets the HMD's (<see cref="HeadAnchor"/>), 0..1
         /// (default 1: the avatar's head is where the headset is; 0: where the network put it). The legs keep their
-        /// targets, so the knees absorb the difference. On the held-out styles this halves the head's error and
-        /// lowers MPJPE by about 1 cm (model.md, decoding step 2b).</summary>
+        /// targets, so the knees absorb the difference. The headset is the one device whose place is known
+        /// exactly, so meeting it takes out most of the head's error (model.md, decoding step 2b; figures in the
+        /// changelog).</summary>
         public float headAnchorWeight;
 
         public const float DefaultHeadAnchorWeight = 1f;
@@ -23,8 +24,8 @@ namespace EgoMDM.Core
         /// <summary>How strongly a foot in contact stays where it stood on the previous tick, 0..1 (default 0.5; 0 is
         /// off): each tick the ankle's IK target moves that share of the way back, horizontally, scaled by the
         /// network's contact probability (<see cref="FootPlanter"/>, model.md decoding step 0). It removes most of
-        /// the standing foot's tremor at no cost in accuracy: on the held-out styles Jitter fell by about a tenth
-        /// at the same MPJPE. 1 pins contact feet hard (less sliding, but the body lags behind quick steps).</summary>
+        /// the standing foot's tremor at no cost in accuracy (the trials per weight: the model card, "Kept as the
+        /// runtime's foot plant"). 1 pins contact feet hard (less sliding, but the body lags behind quick steps).</summary>
         public float footPlantWeight;
 
         public const float DefaultFootPlantWeight = 0.5f;

@@ -30,10 +30,9 @@ namespace EgoMDM.Core
         public const float DefaultMaxBendDegrees = 175f;
         public const float DefaultMaxReach = 0.9999f;
         public const float DefaultSoftness = 0f;
-        /// <summary>The legs' softness. On 100 held-out clips with both bundled models 0.01 took a sixth off the
-        /// knees' Jitter (whole split: Jitter 3.99 -> 3.88) and lowered MPJPE, LPE and Ground a little; 0.005 and
-        /// 0.02 did less, and 0.05 lifts the feet off the floor (Ground up by a twentieth). Arms keep 0: their wrists
-        /// belong at the tracked controllers (0.01 there cost 0.01 cm of hand error).</summary>
+        /// <summary>The legs' softness: enough easing to calm a nearly straight knee, little enough that the
+        /// eased ankles stay on the floor (the trials per value: the model card, "Kept as the legs' soft reach").
+        /// Arms keep 0: their wrists belong at the tracked controllers, and any easing moves them off.</summary>
         public const float DefaultLegSoftness = 0.01f;
         public const float MaxSoftness = 0.5f;
 
