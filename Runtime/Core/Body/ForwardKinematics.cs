@@ -6,7 +6,7 @@ namespace EgoMDM.Core
     /// Forward kinematics of body-model.md: <c>G_j = G_parent * q_j</c>, <c>P_j = P_parent + G_parent * o_j</c>.
     /// One pass in joint order (parents precede children); allocation-free.
     /// </summary>
-    public static class ForwardKinematics
+    internal static class ForwardKinematics
     {
         /// <summary>
         /// Global positions and rotations of all 22 joints. <c>G_0 = rootRotation * local[0]</c> and

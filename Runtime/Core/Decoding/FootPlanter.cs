@@ -18,7 +18,7 @@ namespace EgoMDM.Core
     /// agree. A small value type (two positions, two flags; no references): copy it to fork a session,
     /// <see cref="Reset"/> it for a new one.</para>
     /// </summary>
-    public struct FootPlanter
+    internal struct FootPlanter
     {
         /// <summary>Horizontal distance (m) beyond which a planted ankle lets go.</summary>
         public const float ReleaseDistance = 0.20f;

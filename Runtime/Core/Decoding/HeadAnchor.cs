@@ -5,7 +5,7 @@ namespace EgoMDM.Core
     /// eyes' midpoint; the head joint sits <see cref="EyeOffset"/> behind and below it in the head's frame, scaled
     /// by the body's height (the trainer synthesises its HMD with the same offset: Training~/egomdm_train/devices.py).
     /// </summary>
-    public static class HeadAnchor
+    internal static class HeadAnchor
     {
         /// <summary>Eyes' midpoint in the head joint's frame at <see cref="NominalHeight"/>: up and forward (m).</summary>
         public static Vec3 EyeOffset => new Vec3(0f, 0.08f, 0.09f);

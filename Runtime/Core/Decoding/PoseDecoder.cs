@@ -7,7 +7,7 @@ namespace EgoMDM.Core
     /// steps 1-6). This is the reference implementation; Training~/egomdm_train/sample.py mirrors it and
     /// Tests/Golden/decode.txt checks that they agree. Allocation-free, no exceptions for any input values.
     /// </summary>
-    public static class PoseDecoder
+    internal static class PoseDecoder
     {
         /// <summary>
         /// Decodes with the controllers' <see cref="DevicePose.isTracked"/> as the masks.

@@ -6,7 +6,7 @@ namespace EgoMDM.Core
     /// The inverse of <see cref="PoseDecoder"/>: a ground-truth pose to the 125-float sample x (model.md, "Sample
     /// layout"), as the trainer's <c>sample.encode</c> builds training targets. Used by tests and tools.
     /// </summary>
-    public static class SampleEncoder
+    internal static class SampleEncoder
     {
         /// <summary>
         /// Encodes one frame. <paramref name="local22"/>: local rotations with entry 0 the pelvis's world rotation;

@@ -6,7 +6,7 @@ namespace EgoMDM.Core
     /// Deterministic DDIM (eta = 0) over K of the schedule's steps with an x0-predicting denoiser (model.md,
     /// "DDIM sampling"). Works in place on caller buffers, so a per-frame call allocates nothing.
     /// </summary>
-    public static class DdimSampler
+    internal static class DdimSampler
     {
         /// <summary>
         /// Fills <paramref name="noise"/> with N(0, 1) values, one <see cref="Pcg32.NextGaussian"/> per element in

@@ -6,7 +6,7 @@ namespace EgoMDM.Core
     /// The K sampling timesteps of model.md: tau_k = floor((k+1) * T / K) - 1, k = 0..K-1, so the last one is
     /// always T-1 and they are evenly spread (K = 5, T = 1000: 199, 399, 599, 799, 999).
     /// </summary>
-    public static class DdimTimesteps
+    internal static class DdimTimesteps
     {
         /// <summary>K clamped to [1, T]: fewer than one step is meaningless, more than T would repeat steps.</summary>
         public static int ClampSteps(int k, int trainingSteps)

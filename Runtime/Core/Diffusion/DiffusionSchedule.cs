@@ -7,7 +7,7 @@ namespace EgoMDM.Core
     /// sampler matches the trainer's table to the last digit that float inputs can see.
     /// Build it once (it allocates its tables) and pass it by <c>in</c> on the per-frame path.
     /// </summary>
-    public readonly struct DiffusionSchedule
+    internal readonly struct DiffusionSchedule
     {
         public const int DefaultSteps = 1000;
         /// <summary>Nichol and Dhariwal's offset that keeps beta_0 from vanishing.</summary>

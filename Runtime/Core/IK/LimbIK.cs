@@ -10,7 +10,7 @@ namespace EgoMDM.Core
     /// <c>q = R_swing * R_twist</c> (HybrIK), the twist angles coming from the network. Static, allocation-free, and
     /// every output is finite for finite inputs (the fallbacks are documented per method).
     /// </summary>
-    public static class LimbIK
+    internal static class LimbIK
     {
         /// <summary>Shortest reach the solver allows (m); keeps cos(phi) defined.</summary>
         public const float MinReach = 1e-4f;

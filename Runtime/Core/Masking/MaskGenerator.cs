@@ -8,7 +8,7 @@ namespace EgoMDM.Core
     /// trainer (Training~/egomdm_train/masking.py) draws the same masks from the same seed. Masks hold the
     /// condition's m: 1 = tracked, 0 = masked.
     /// </summary>
-    public static class MaskGenerator
+    internal static class MaskGenerator
     {
         /// <summary>Training window length; longer sequences are masked window after window.</summary>
         public const int WindowLength = 120;

@@ -1,7 +1,7 @@
 namespace EgoMDM.Core
 {
     /// <summary>Which of the three synthetic masking cases (signals.md, "Synthetic masking") a window drew.</summary>
-    public enum MaskMode : byte
+    internal enum MaskMode : byte
     {
         /// <summary>Both controller positions masked on every frame (10 %).</summary>
         Both = 0,

@@ -7,7 +7,7 @@ namespace EgoMDM.Core
     /// frames <c>[start, start + length)</c>. Length 0 means that controller is not masked by a segment.
     /// </summary>
     [Serializable]
-    public struct MaskWindow
+    internal struct MaskWindow
     {
         public MaskMode mode;
         public int frames;

@@ -9,7 +9,7 @@ namespace EgoMDM.Core
     /// column vector. For a rotation, column k is the image of the k-th basis axis.
     /// </summary>
     [Serializable]
-    public struct Mat3 : IEquatable<Mat3>
+    internal struct Mat3 : IEquatable<Mat3>
     {
         public float m00, m10, m20;
         public float m01, m11, m21;

@@ -6,7 +6,7 @@ namespace EgoMDM.Core
     /// Conversions between rotation representations (quaternion, rot6d, axis-angle, rotation vector) and the
     /// constructions the contract names (minimal-arc rotation, <c>Frame(a, h)</c>). Static and allocation-free.
     /// </summary>
-    public static class Rotation
+    internal static class Rotation
     {
         /// <summary>Below this length a rot6d column or a direction counts as degenerate.</summary>
         public const float DegenerateLength = 1e-6f;

@@ -7,7 +7,7 @@ namespace EgoMDM.Core
     /// swing the remaining rotation about an axis perpendicular to n. Used for the twist (cos, sin) features and the
     /// IK's <c>R_swing * R_twist</c>.
     /// </summary>
-    public static class SwingTwist
+    internal static class SwingTwist
     {
         /// <summary>
         /// <c>twist = normalize(w, (v.n) n)</c> (identity when that is zero, i.e. q is a half-turn perpendicular to n),

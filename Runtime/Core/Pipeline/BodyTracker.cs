@@ -95,7 +95,7 @@ namespace EgoMDM.Core
         public ref readonly BodyTrackerSettings Settings => ref _settings;
         public TrackerCounters Counters => _counters;
         public TickTimings LastTimings => _timings;
-        public MotionSampler Sampler => _sampler;
+        internal MotionSampler Sampler => _sampler;
 
         /// <summary>Whether at least one tick has produced a pose.</summary>
         public bool HasPose => _poseCount > 0;

@@ -9,7 +9,7 @@ namespace EgoMDM.Core
     /// frame after frame, made temporally coherent by <see cref="NoiseRefresh"/>: model.md).
     /// Every buffer is allocated once here; <see cref="Step"/> allocates nothing.
     /// </summary>
-    public sealed class MotionSampler
+    internal sealed class MotionSampler
     {
         readonly IRecurrentEncoder _encoder;
         readonly IDenoiser _denoiser;

@@ -8,7 +8,7 @@ namespace EgoMDM.Core
     /// A value type with no references: copy it to fork a stream, keep it in a struct field to continue one.
     /// </summary>
     [Serializable]
-    public struct Pcg32
+    internal struct Pcg32
     {
         const ulong Multiplier = 6364136223846793005UL;
         const ulong Increment = (0xda3e39cb94b95bdbUL << 1) | 1UL;

@@ -6,7 +6,7 @@ namespace EgoMDM.Core
     /// CRC-32 of IEEE 802.3 (reflected polynomial 0xEDB88320, init and final XOR 0xFFFFFFFF), the checksum that
     /// guards every chunk of a recorded session (session-format.md). Table-driven: one lookup per byte.
     /// </summary>
-    public static class Crc32
+    internal static class Crc32
     {
         const uint ReflectedPolynomial = 0xEDB88320u;
 

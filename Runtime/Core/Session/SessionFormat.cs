@@ -1,7 +1,7 @@
 namespace EgoMDM.Core
 {
     /// <summary>Constants of the .egosession layout; Documentation~/session-format.md is the specification.</summary>
-    public static class SessionFormat
+    internal static class SessionFormat
     {
         public const string FileExtension = ".egosession";
 

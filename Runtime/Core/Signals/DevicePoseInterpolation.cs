@@ -6,7 +6,7 @@ namespace EgoMDM.Core
     /// The resampling rule of signals.md, "The model's tick", for one pair of bracketing samples: positions
     /// linearly, rotations by shortest-arc slerp, tracked only if both samples are.
     /// </summary>
-    public static class DevicePoseInterpolation
+    internal static class DevicePoseInterpolation
     {
         /// <summary>
         /// Pose at <paramref name="time"/> between <paramref name="a"/> (earlier) and <paramref name="b"/> (later).

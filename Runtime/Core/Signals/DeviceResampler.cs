@@ -8,7 +8,7 @@ namespace EgoMDM.Core
     /// storage allocated once here, so adding and sampling allocate nothing. Fallbacks as in
     /// <see cref="DeviceSampleRing"/>. Burst code can use <see cref="DeviceSampleRing"/> directly on its own storage.
     /// </summary>
-    public sealed class DeviceResampler
+    internal sealed class DeviceResampler
     {
         public const int DefaultCapacity = 64;
 

@@ -13,7 +13,7 @@ namespace EgoMDM.Core
     /// sample or after the newest holds it; in between, the bracketing pair is interpolated.</para>
     /// </summary>
     [Serializable]
-    public struct DeviceSampleRing
+    internal struct DeviceSampleRing
     {
         public int start;
         public int count;

@@ -10,7 +10,7 @@ namespace EgoMDM.Core
     /// non-finite body features become 0. So the output is always finite.</para>
     /// </summary>
     [Serializable]
-    public struct SignalBuilder
+    internal struct SignalBuilder
     {
         Vec3 _prevPosition0, _prevPosition1, _prevPosition2;
         Quat _prevRotation0, _prevRotation1, _prevRotation2;

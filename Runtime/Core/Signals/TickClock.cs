@@ -7,7 +7,7 @@ namespace EgoMDM.Core
     /// accumulated, so a long session does not drift from the trainer's frame times.
     /// </summary>
     [Serializable]
-    public struct TickClock
+    internal struct TickClock
     {
         public const int Rate = 60;
         public const double Dt = 1.0 / Rate;
