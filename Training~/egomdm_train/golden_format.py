@@ -6,7 +6,7 @@ The C# side is Tests/Editor/Core/Support/GoldenFile.cs.
 from __future__ import annotations
 
 import os
-from typing import Dict, Iterable, Mapping
+from typing import Dict, Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -50,14 +50,24 @@ def read_golden(path: str) -> Dict[str, np.ndarray]:
     return out
 
 
-def assert_matches_committed(name: str, fresh_dir: str, atol: float = 0.0,
+def assert_matches_committed(name: str, fresh_dir: str, rtol: float, exact: Sequence[str] = (),
                              committed_dir: str = GOLDEN_DIR) -> Dict[str, np.ndarray]:
-    """Asserts that ``fresh_dir/name`` (just regenerated) has the committed file's keys and values (to ``atol``;
-    0 = bit-identical), so a stale golden file fails its test; returns the fresh entries."""
+    """Asserts that ``fresh_dir/name`` (just regenerated) has the committed file's keys and values, so a stale
+    golden file fails its test; returns the fresh entries.
+
+    Keys starting with a prefix in ``exact`` (integers, masks, counts: defined bit for bit) must be equal; every
+    other key is compared to ``rtol`` of its own scale (the largest magnitude in the committed entry), because
+    numpy's vectorised maths differs from one CPU's SIMD code path to another's by an ulp or so, and a float32
+    rounding of an input may then flip."""
     committed_path = os.path.join(committed_dir, name)
     assert os.path.exists(committed_path), f"{committed_path} is missing: regenerate it"
     fresh, committed = read_golden(os.path.join(fresh_dir, name)), read_golden(committed_path)
     assert fresh.keys() == committed.keys(), f"{name}: keys differ, regenerate it"
     for k in fresh:
-        np.testing.assert_allclose(fresh[k], committed[k], rtol=0, atol=atol, err_msg=f"{name}:{k}")
+        assert fresh[k].shape == committed[k].shape, f"{name}:{k}: {fresh[k].shape} values, committed {committed[k].shape}"
+        if any(k.startswith(p) for p in exact):
+            np.testing.assert_array_equal(fresh[k], committed[k], err_msg=f"{name}:{k}")
+        else:
+            scale = float(np.max(np.abs(committed[k]))) if committed[k].size else 0.0
+            np.testing.assert_allclose(fresh[k], committed[k], rtol=rtol, atol=rtol * scale, err_msg=f"{name}:{k}")
     return fresh

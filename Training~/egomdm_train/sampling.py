@@ -23,13 +23,13 @@ _M64 = 0xFFFFFFFFFFFFFFFF
 _BLOCK = 4096
 
 
-def pcg32_gaussians(seed: int, count: int) -> np.ndarray:
-    """The first ``count`` NextGaussian() values of Pcg32(seed) (signals.md), float64, vectorised.
+def pcg32_uints(seed: int, n_raw: int) -> np.ndarray:
+    """The first ``n_raw`` NextUInt() values of Pcg32(seed) (signals.md), uint64 holding 32-bit values,
+    vectorised: bit-identical to ``rng.Pcg32`` and the C# core.
 
     The LCG is advanced a whole block at a time (state_{k+B} = A_B state_k + C_B), so a long sequence costs
     numpy operations per block instead of Python operations per draw; the output permutation is the same.
     """
-    n_raw = 2 * count
     state = 0
     state = (state * _MULT + _INC) & _M64          # next() after state = 0
     state = (state + (seed & _M64)) & _M64
@@ -55,7 +55,16 @@ def pcg32_gaussians(seed: int, count: int) -> np.ndarray:
         old = np.concatenate(blocks)[:n_raw]
         xs = (((old >> np.uint64(18)) ^ old) >> np.uint64(27)) & np.uint64(0xFFFFFFFF)
         rot = old >> np.uint64(59)
-        out = ((xs >> rot) | (xs << ((np.uint64(32) - rot) & np.uint64(31)))) & np.uint64(0xFFFFFFFF)
+        return ((xs >> rot) | (xs << ((np.uint64(32) - rot) & np.uint64(31)))) & np.uint64(0xFFFFFFFF)
+
+
+def pcg32_gaussians(seed: int, count: int) -> np.ndarray:
+    """The first ``count`` NextGaussian() values of Pcg32(seed) (signals.md), float64, vectorised.
+
+    The integers are the generator's exactly; numpy's vectorised log and cos may differ from the scalar maths
+    of ``Pcg32.next_gaussian`` (and from one CPU to another) by an ulp or so.
+    """
+    out = pcg32_uints(seed, 2 * count)
     u = out.astype(np.float64) / 4294967296.0
     u1, u2 = u[0::2], u[1::2]
     return np.sqrt(-2.0 * np.log(1.0 - u1)) * np.cos(2.0 * np.pi * u2)

@@ -7,7 +7,7 @@ import torch
 
 from egomdm_train.diffusion import T, Schedule, cosine_alphabar, ddim_sample, ddim_taus
 from egomdm_train.golden_format import GOLDEN_DIR, read_golden
-from egomdm_train.sampling import frame_noise, pcg32_gaussians
+from egomdm_train.sampling import frame_noise, pcg32_gaussians, pcg32_uints
 
 KS = (1, 2, 5, 10, 50, 100, 1000)
 
@@ -36,7 +36,7 @@ def test_taus_closed_form_and_examples():
 
 def test_schedule_golden_file_is_current():
     g = read_golden(os.path.join(GOLDEN_DIR, "schedule.txt"))
-    np.testing.assert_array_equal(g["alphabar"], cosine_alphabar())
+    np.testing.assert_allclose(g["alphabar"], cosine_alphabar(), rtol=1e-12, atol=0)  # libm maths, written by repr
     for k in KS:
         np.testing.assert_array_equal(g[f"taus_{k}"], ddim_taus(k))
 
@@ -106,7 +106,7 @@ def test_q_sample_moments():
     assert float(xt.std()) == pytest.approx(math.sqrt(1 - ab), abs=0.03)
 
 
-def _reference_gaussians(seed, count):
+def _reference_uints(seed):
     # Written independently of sampling.py: a generator object stepping one output at a time.
     mod = 1 << 64
 
@@ -122,7 +122,11 @@ def _reference_gaussians(seed, count):
             r = old >> 59
             yield ((x >> r) | (x << (32 - r))) % (1 << 32) if r else x
 
-    g = gen()
+    return gen()
+
+
+def _reference_gaussians(seed, count):
+    g = _reference_uints(seed)
     out = []
     for _ in range(count):
         u1, u2 = next(g) / 2 ** 32, next(g) / 2 ** 32
@@ -133,14 +137,22 @@ def _reference_gaussians(seed, count):
 @pytest.mark.parametrize("seed", [0, 1, 7, 42, 123456789, 2 ** 63 + 5])
 def test_vectorised_pcg32_gaussians_match_a_stepwise_reference(seed):
     n = 9000  # crosses the 4096-draw block boundary several times
-    np.testing.assert_array_equal(pcg32_gaussians(seed, n), _reference_gaussians(seed, n))
+    ref = _reference_uints(seed)
+    np.testing.assert_array_equal(pcg32_uints(seed, 2 * n), [next(ref) for _ in range(2 * n)])  # integers: exact
+    _assert_gaussians_match(pcg32_gaussians(seed, n), _reference_gaussians(seed, n))
+
+
+def _assert_gaussians_match(vectorised, scalar):
+    # numpy's vectorised log and cos against the math module's scalar ones: a few ulps apart at most.
+    np.testing.assert_allclose(vectorised, scalar, rtol=1e-12, atol=0)
 
 
 def test_frame_noise_is_frame_after_frame_and_agrees_with_the_trainers_pcg32():
     from egomdm_train.rng import Pcg32
     rng = Pcg32(7)
     ref = np.array([rng.next_gaussian() for _ in range(3 * 125)], dtype=np.float32).reshape(3, 125)
-    np.testing.assert_array_equal(frame_noise(7, 3, refresh=1.0), ref)
+    # float32 of vectorised against scalar float64 maths: one float32 ulp apart where the two straddle a rounding
+    np.testing.assert_allclose(frame_noise(7, 3, refresh=1.0), ref, rtol=1e-6, atol=0)
 
 
 def test_coherent_frame_noise_reuses_the_first_draw_and_mixes_by_the_documented_recursion():
@@ -149,11 +161,12 @@ def test_coherent_frame_noise_reuses_the_first_draw_and_mixes_by_the_documented_
     fresh = np.array([rng.next_gaussian() for _ in range(4 * 125)], dtype=np.float32).reshape(4, 125)
     frozen = frame_noise(7, 4)                     # default refresh 0: one draw for every frame
     for t in range(4):
-        np.testing.assert_array_equal(frozen[t], fresh[0])
+        np.testing.assert_array_equal(frozen[t], frozen[0])           # the same draw, bit for bit
+    np.testing.assert_allclose(frozen[0], fresh[0], rtol=1e-6, atol=0)  # vectorised against scalar maths
     r = 0.3
     mixed = frame_noise(7, 4, refresh=r)
     expect = fresh[0].copy()
-    np.testing.assert_array_equal(mixed[0], expect)
+    np.testing.assert_allclose(mixed[0], expect, rtol=1e-6, atol=0)
     for t in range(1, 4):
         # independent reference in float64, compared at float32 precision
         expect = np.sqrt(1 - r) * expect.astype(np.float64) + np.sqrt(r) * fresh[t].astype(np.float64)
@@ -162,3 +175,12 @@ def test_coherent_frame_noise_reuses_the_first_draw_and_mixes_by_the_documented_
     # unit variance is kept: over many frames the marginal std stays about 1
     long = frame_noise(11, 400, refresh=0.5)
     assert 0.9 < float(long[200:].std()) < 1.1
+
+
+def test_the_gaussians_comparison_holds_with_transcendentals_one_ulp_off(transcendentals_one_ulp_off):
+    # What a CPU with another SIMD code path in numpy gives (AVX-512 here, AVX2 or SSE there).
+    _assert_gaussians_match(pcg32_gaussians(7, 9000), _reference_gaussians(7, 9000))
+    from egomdm_train.rng import Pcg32
+    rng = Pcg32(7)
+    ref = np.array([rng.next_gaussian() for _ in range(2 * 125)], dtype=np.float32).reshape(2, 125)
+    np.testing.assert_allclose(frame_noise(7, 2, refresh=1.0), ref, rtol=1e-6, atol=0)

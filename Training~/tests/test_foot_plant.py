@@ -78,9 +78,14 @@ def test_decode_session_with_the_plant_off_is_decode():
     assert not np.array_equal(on, off)
 
 
+# The inputs are float32-exact and the plant is float64 maths: where another CPU's vectorised maths rounds an
+# input to the neighbouring float32, outputs move by about that float32 ulp.
+FOOT_PLANT_RTOL, FOOT_PLANT_EXACT = 1e-6, ("frames", "weights", "nan_entries")
+
+
 def test_golden_foot_plant_file_is_reproducible(tmp_path):
     G.write(str(tmp_path))
-    fresh = assert_matches_committed(G.NAME, str(tmp_path))
+    fresh = assert_matches_committed(G.NAME, str(tmp_path), rtol=FOOT_PLANT_RTOL, exact=FOOT_PLANT_EXACT)
     assert np.all(np.isfinite(np.concatenate(list(fresh.values()))))
     # Every weight above 0 changes the ankles on most frames; weight 0 on none (frames with a NaN entry aside:
     # the file writes the NaN as 0).
@@ -90,3 +95,8 @@ def test_golden_foot_plant_file_is_reproducible(tmp_path):
     for i, w in enumerate(fresh["weights"]):
         moved = np.any(fresh[f"planted_{i}"].reshape(x.shape)[clean] != x[clean], axis=1).sum()
         assert (moved > clean.sum() // 2) if w > 0 else (moved == 0), (w, moved)
+
+
+def test_golden_foot_plant_comparison_holds_with_transcendentals_one_ulp_off(tmp_path, transcendentals_one_ulp_off):
+    G.write(str(tmp_path))
+    assert_matches_committed(G.NAME, str(tmp_path), rtol=FOOT_PLANT_RTOL, exact=FOOT_PLANT_EXACT)

@@ -216,11 +216,23 @@ def test_contacts_from_positions_fixture():
     assert c.tolist() == [[1, 1, 0, 1], [1, 1, 0, 1], [1, 0, 0, 1], [1, 0, 0, 1]]
 
 
+# Float32-exact inputs, float64 decoding: another CPU's vectorised maths may round an input to the neighbouring
+# float32, which moves the outputs by about that float32 ulp.
+DECODE_RTOL, DECODE_EXACT = 1e-6, ("cases",)
+
+
+def test_golden_decode_comparison_holds_with_transcendentals_one_ulp_off(tmp_path, transcendentals_one_ulp_off):
+    from egomdm_train import golden_decode as G
+    from egomdm_train.golden_format import assert_matches_committed
+    G.write(str(tmp_path))
+    assert_matches_committed(G.NAME, str(tmp_path), rtol=DECODE_RTOL, exact=DECODE_EXACT)
+
+
 def test_golden_decode_file_is_reproducible_and_sane(tmp_path):
     from egomdm_train import golden_decode as G
     from egomdm_train.golden_format import assert_matches_committed
     G.write(str(tmp_path))
-    fresh = assert_matches_committed(G.NAME, str(tmp_path))
+    fresh = assert_matches_committed(G.NAME, str(tmp_path), rtol=DECODE_RTOL, exact=DECODE_EXACT)
     o = fresh["body_offsets"].reshape(22, 3)
     for i in range(int(fresh["cases"][0])):
         p = fresh[f"positions_{i}"].reshape(22, 3)

@@ -84,8 +84,19 @@ def test_degenerate_input_gives_finite_output():
 
 def test_committed_golden_files_are_current(tmp_path):
     golden_signals.write(str(tmp_path))
-    for name in ("rng.txt", "masking.txt", "signals.txt"):
-        assert_matches_committed(name, str(tmp_path), atol=1e-12)
+    _assert_signal_goldens_match(str(tmp_path))
+
+
+def _assert_signal_goldens_match(fresh_dir):
+    # The generator's integers and the masks are exact; the Gaussians and the signals are float64 maths.
+    assert_matches_committed("rng.txt", fresh_dir, rtol=1e-12, exact=("seed_",))
+    assert_matches_committed("masking.txt", fresh_dir, rtol=0.0, exact=("",))
+    assert_matches_committed("signals.txt", fresh_dir, rtol=1e-12)
+
+
+def test_signal_goldens_hold_with_transcendentals_one_ulp_off(tmp_path, transcendentals_one_ulp_off):
+    golden_signals.write(str(tmp_path))
+    _assert_signal_goldens_match(str(tmp_path))
 
 
 def test_golden_recording_has_the_promised_features():
