@@ -29,6 +29,7 @@ class BvhClip:
     joints: List[BvhJoint]
     frame_time: float
     motion: np.ndarray  # (frames, channels) float64
+    warnings: List[str] = field(default_factory=list)  # what the parser accepted with a warning (a cut-off motion)
 
     @property
     def num_frames(self) -> int:
@@ -48,68 +49,192 @@ class BvhClip:
         return [j.name for j in self.joints]
 
 
-def parse_bvh_text(text: str) -> BvhClip:
-    head, sep, motion_text = text.partition("MOTION")
-    if not sep:
-        raise ValueError("BVH without a MOTION section")
-    tokens = head.split()
+class BvhFormatError(ValueError):
+    """A BVH file this parser refuses: the message names the file and, where there is one, the line."""
+
+    def __init__(self, source: str, line: Optional[int], message: str):
+        self.source, self.line, self.reason = source, line, message
+        super().__init__(f"{source}:{line}: {message}" if line else f"{source}: {message}")
+
+
+_CHANNEL_KINDS = ("position", "rotation")
+
+
+def _valid_channel(name: str) -> bool:
+    return len(name) > 1 and name[0].upper() in _AXIS_INDEX and name[1:].lower() in _CHANNEL_KINDS
+
+
+def parse_bvh_text(text: str, source: str = "<BVH text>") -> BvhClip:
+    """Parses a BVH; anything malformed raises ``BvhFormatError`` naming ``source`` and the line.
+
+    Refused: an empty file, a hierarchy that is cut off or unbalanced, OFFSET/CHANNELS without their numbers,
+    unknown channel names, a missing or non-positive ``Frames``/``Frame Time``, a motion row with more or fewer
+    values than the hierarchy declares channels, non-numeric or non-finite values, more rows than ``Frames``.
+    Kept with a warning (``BvhClip.warnings``): a motion that ends before ``Frames`` rows, as a recording cut
+    off while it was written; the rows present are kept, an incomplete last row is dropped.
+    """
+    lines = text.split("\n")
+    if not text.strip():
+        raise BvhFormatError(source, None, "empty file: not a BVH")
+    tokens = [(tok, n) for n, line in enumerate(lines, 1) for tok in line.split()]
+
+    def err(line, message):
+        return BvhFormatError(source, line, message)
+
+    def number(k: int, what: str, kind=float):
+        if k >= len(tokens):
+            raise err(tokens[-1][1], f"file ends where {what} should follow")
+        tok, n = tokens[k]
+        try:
+            v = kind(tok)
+        except ValueError:
+            raise err(n, f"{what}: {tok!r} is not a number") from None
+        if not np.isfinite(v):
+            raise err(n, f"{what}: {tok!r} is not a finite number")
+        return v
+
+    if tokens[0][0] != "HIERARCHY":
+        raise err(tokens[0][1], f"a BVH starts with HIERARCHY, not {tokens[0][0][:40]!r}")
     joints: List[BvhJoint] = []
     stack: List[int] = []
     pending: Optional[BvhJoint] = None
     n_channels = 0
-    i = 0
+    motion_line = None
+    i = 1
     while i < len(tokens):
-        tok = tokens[i]
+        tok, n = tokens[i]
         if tok in ("ROOT", "JOINT"):
-            pending = BvhJoint(name=tokens[i + 1], parent=stack[-1] if stack else -1, offset=np.zeros(3))
+            if tok == "ROOT" and (stack or joints):
+                raise err(n, "a second ROOT (this parser reads one skeleton)")
+            if tok == "JOINT" and not stack:
+                raise err(n, "JOINT outside the ROOT's braces")
+            if i + 1 >= len(tokens) or tokens[i + 1][0] in ("{", "}"):
+                raise err(n, f"{tok} without a name")
+            pending = BvhJoint(name=tokens[i + 1][0], parent=stack[-1] if stack else -1, offset=np.zeros(3))
             i += 2
         elif tok == "End":  # "End Site"
+            if not stack:
+                raise err(n, "End Site outside the ROOT's braces")
             parent = stack[-1]
             pending = BvhJoint(name=joints[parent].name + "_end", parent=parent, offset=np.zeros(3), is_end_site=True)
             i += 2
         elif tok == "{":
+            if pending is None:
+                raise err(n, "'{' without a ROOT, JOINT or End Site before it")
             joints.append(pending)
             stack.append(len(joints) - 1)
+            pending = None
             i += 1
         elif tok == "}":
+            if not stack:
+                raise err(n, "'}' without a matching '{'")
             stack.pop()
             i += 1
         elif tok == "OFFSET":
-            joints[stack[-1]].offset = np.array([float(t) for t in tokens[i + 1:i + 4]])
+            if not stack:
+                raise err(n, "OFFSET outside a joint")
+            joints[stack[-1]].offset = np.array([number(i + 1 + c, "OFFSET") for c in range(3)])
             i += 4
         elif tok == "CHANNELS":
-            count = int(tokens[i + 1])
+            if not stack:
+                raise err(n, "CHANNELS outside a joint")
+            count = number(i + 1, "CHANNELS count", int)
+            names = [t for t, _ in tokens[i + 2:i + 2 + count]]
+            bad = [t for t in names if not _valid_channel(t)]
+            if count < 0 or len(names) < count or bad:
+                raise err(n, f"CHANNELS {count} needs {count} channel names (Xposition .. Zrotation), "
+                             f"found {' '.join(names[:count]) or 'none'}")
             j = joints[stack[-1]]
-            j.channels = tokens[i + 2:i + 2 + count]
+            j.channels = names
             j.channel_start = n_channels
             n_channels += count
             i += 2 + count
+        elif tok == "MOTION":
+            motion_line = n
+            break
         else:
-            i += 1  # HIERARCHY and anything unknown
-    frames, frame_time = 0, 1.0 / 30.0
-    rest = motion_text
-    for _ in range(2):
-        line, _, rest = rest.lstrip().partition("\n")
-        key, _, value = line.partition(":")
-        if key.strip().lower() == "frames":
-            frames = int(value)
-        elif key.strip().lower() == "frame time":
-            frame_time = float(value)
-    flat = np.array(rest.split(), dtype=np.float64)
+            raise err(n, f"unexpected {tok[:40]!r} in the HIERARCHY")
+    if motion_line is None:
+        where = f"{len(stack)} joint(s) still open" if stack else "no MOTION section"
+        raise err(tokens[-1][1], f"the hierarchy is cut off: file ends with {where}")
+    if stack or pending is not None:
+        raise err(motion_line, f"the hierarchy is cut off: MOTION with {len(stack)} joint(s) still open")
+    if not joints:
+        raise err(motion_line, "no ROOT before MOTION")
     if n_channels == 0:
-        raise ValueError("BVH without channels")
-    usable = (flat.size // n_channels) * n_channels
-    motion = flat[:usable].reshape(-1, n_channels)
-    if frames and motion.shape[0] > frames:
-        motion = motion[:frames]
-    if not np.all(np.isfinite(motion)):
-        motion = np.nan_to_num(motion, nan=0.0, posinf=0.0, neginf=0.0)
-    return BvhClip(joints=joints, frame_time=frame_time if frame_time > 0 else 1.0 / 30.0, motion=motion)
+        raise err(motion_line, "the hierarchy declares no channels")
+    if len(tokens[i][0]) != len(lines[motion_line - 1].strip()):
+        raise err(motion_line, "MOTION must stand alone on its line")
+
+    rows = [(n, line) for n, line in enumerate(lines[motion_line:], motion_line + 1) if line.strip()]
+    frames = frame_time = None
+    for key in ("frames", "frame time"):
+        if not rows:
+            raise err(motion_line, f"the MOTION section lacks its '{key.title()}:' line")
+        n, line = rows.pop(0)
+        k, sep, value = line.partition(":")
+        if not sep or k.strip().lower() != key:
+            raise err(n, f"expected '{key.title()}:', found {line.strip()[:40]!r}")
+        try:
+            v = int(value) if key == "frames" else float(value)
+        except ValueError:
+            raise err(n, f"{key.title()}: {value.strip()[:40]!r} is not a number") from None
+        if key == "frames":
+            if v < 0:
+                raise err(n, f"Frames: {v} is negative")
+            frames = v
+        else:
+            if not (np.isfinite(v) and v > 0):
+                raise err(n, f"Frame Time: {value.strip()} is not a positive duration")
+            frame_time = v
+    if len(rows) > frames:
+        raise err(rows[frames][0], f"{len(rows)} motion rows but 'Frames: {frames}'")
+    warnings_: List[str] = []
+    counts = [len(line.split()) for _, line in rows]
+    if rows and counts[-1] != n_channels and len(rows) < frames:
+        warnings_.append(f"{source}:{rows[-1][0]}: the last motion row is cut off "
+                         f"({counts[-1]} of {n_channels} values): dropped")
+        rows, counts = rows[:-1], counts[:-1]
+    for (n, _), c in zip(rows, counts):
+        if c != n_channels:
+            raise err(n, f"motion row has {c} values, the hierarchy declares {n_channels} channels")
+    values = [t for _, line in rows for t in line.split()]
+    try:
+        motion = np.array(values, dtype=np.float64).reshape(len(rows), n_channels)
+    except ValueError:
+        for n, line in rows:
+            for t in line.split():
+                try:
+                    float(t)
+                except ValueError:
+                    raise err(n, f"motion value {t[:40]!r} is not a number") from None
+        raise
+    bad = ~np.isfinite(motion)
+    if bad.any():
+        r, c = np.argwhere(bad)[0]
+        raise err(rows[r][0], f"motion value {motion[r, c]} (channel {c + 1}) is not finite")
+    if len(rows) < frames:
+        warnings_.append(f"{source}: the motion ends after {len(rows)} of {frames} frames "
+                         f"(file cut off?); {len(rows)} frames kept")
+    if len(rows) == 0:
+        raise err(motion_line, f"no complete motion row (Frames: {frames})")
+    return BvhClip(joints=joints, frame_time=frame_time, motion=motion, warnings=warnings_)
 
 
 def load_bvh(path: str) -> BvhClip:
-    with open(path, encoding="utf-8", errors="replace") as f:
-        return parse_bvh_text(f.read())
+    """Reads and parses a BVH file; ``BvhFormatError`` for anything but a well-formed text BVH."""
+    with open(path, "rb") as f:
+        data = f.read()
+    nul = data.find(b"\0")
+    try:
+        if nul >= 0:
+            raise UnicodeDecodeError("utf-8", data, nul, nul + 1, "NUL byte")
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        raise BvhFormatError(path, line, f"binary data (byte 0x{data[e.start]:02X} at offset {e.start}): "
+                                         "not a BVH text file") from None
+    return parse_bvh_text(text, path)
 
 
 def axis_rotation(axis: int, radians: np.ndarray) -> np.ndarray:

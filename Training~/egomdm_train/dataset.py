@@ -163,7 +163,6 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
     splits = assign_splits(clips, seed)
     used = int(np.sum(splits == only_split)) if only_split is not None else len(clips)
     skeletons: Dict[str, SkeletonMap] = {}
-    references = {}
     frames: Dict[str, List[np.ndarray]] = {k: [] for k in _FRAME_KEYS}
     meta: Dict[str, list] = {k: [] for k in ("start", "len", "split", "body", "name", "dataset", "style",
                                              "action", "variant", "height", "source_fps")}
@@ -176,8 +175,6 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
         if c.dataset not in skeletons:
             skel = load_skeleton_map(c.dataset)
             skeletons[c.dataset] = skel
-            if c.dataset != AMASS:
-                references[c.dataset] = load_bvh(os.path.join(data_root, DATASET_ROOTS[c.dataset], skel.reference_clip))
         skel = skeletons[c.dataset]
         try:
             if c.dataset == AMASS:
@@ -189,7 +186,7 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
                 if skel.skip_frames and clip.num_frames > skel.skip_frames + 1:
                     clip.motion = clip.motion[skel.skip_frames:]
                 fps = skel.source_fps(clip, c.path)
-                base = retarget.retarget(clip, skel, references[c.dataset], fps)
+                base = retarget.retarget(clip, skel, None, fps)  # the map's reference_pose
         except Exception as e:  # a broken file is skipped and reported, never the whole build
             failed.append(f"{c.name}: {e}")
             continue

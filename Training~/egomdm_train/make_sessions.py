@@ -137,30 +137,35 @@ def detect_skeleton(clip) -> str:
 
 
 def sessions_from_bvh(paths: Sequence[str], skeleton: str = "auto", max_seconds: Optional[float] = None,
-                      device_rate: float = FPS, data_root: Optional[str] = None) -> Iterable:
-    """Yields (file stem, Session) straight from BVH files through the dataset's retargeting and devices."""
-    from . import dataset, devices, retarget
+                      device_rate: float = FPS, warn=None) -> List:
+    """(file stem, Session) straight from BVH files through the dataset's retargeting and devices, from the
+    files alone: the alignment pose is the skeleton map's ``reference_pose``. Every file is parsed before the
+    first is converted, so a malformed one (``BvhFormatError``) stops the run before anything is made;
+    ``warn(message)`` gets what the parser accepted with a warning (a motion cut off before its Frames count)."""
+    from . import devices, retarget
     from .bvh import load_bvh
     from .skeleton_map import load_skeleton_map
-    maps, references = {}, {}
-    for path in paths:
-        clip = load_bvh(path)
+    clips = [load_bvh(path) for path in paths]
+    maps, out = {}, []
+    for path, clip in zip(paths, clips):
+        for w in clip.warnings:
+            (warn or (lambda m: print("warning: " + m, file=sys.stderr)))(w)
         name = detect_skeleton(clip) if skeleton == "auto" else skeleton
         if name not in maps:
             maps[name] = load_skeleton_map(name)
-            root_dir = os.path.join(data_root or dataset.DEFAULT_DATA_ROOT, dataset.DATASET_ROOTS.get(name, name))
-            references[name] = load_bvh(os.path.join(root_dir, maps[name].reference_clip))
-        skel, reference = maps[name], references[name]
+        skel = maps[name]
         if skel.skip_frames and clip.num_frames > skel.skip_frames + 1:
             clip.motion = clip.motion[skel.skip_frames:]
-        motion = retarget.retarget(clip, skel, reference, skel.source_fps(clip, path))
+        motion = retarget.retarget(clip, skel, None, skel.source_fps(clip, path))
         n = _frames_for(motion.num_frames, max_seconds)
         motion = retarget.Motion(motion.offsets, motion.local_rot[:n], motion.root[:n], motion.fps)
         joints, glob_rot = motion.fk()
         dev = devices.synthesize(joints, glob_rot, motion.offsets)
         stem = os.path.splitext(os.path.basename(path))[0]
         tags = [("source", "bvh"), ("clip", stem), ("dataset", name), ("licence", getattr(skel, "licence", ""))]
-        yield safe_file_name(stem), build_session(dev, joints, motion.local_rot, motion.root, motion.offsets, tags, device_rate)
+        out.append((safe_file_name(stem), build_session(dev, joints, motion.local_rot, motion.root, motion.offsets,
+                                                        tags, device_rate)))
+    return out
 
 
 _FRAME_ARRAYS = ("devices", "joints", "local_rot", "root")
@@ -221,17 +226,31 @@ def main(argv=None) -> int:
     if not a.device_rate > 0:
         ap.error("--device-rate must be positive")
 
+    from .atomic import SameFileError
+    from .bvh import BvhFormatError
+    try:
+        return _make(a)
+    except (BvhFormatError, SameFileError, OSError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except ValueError as e:  # a skeleton map without reference pose, a BVH whose joints the map lacks
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+
+
+def _make(a) -> int:
+    inputs = [a.data] if a.data else list(a.bvh)
     if a.data:
         cache = load_cache(a.data)
         split = {"train": 0, "heldout": 1, "random-val": 2, "all": None}[a.split]
         made = sessions_from_cache(cache, split, a.clips, a.max_seconds, a.max_total_seconds, a.device_rate, a.start_seconds)
     else:
-        made = sessions_from_bvh(a.bvh, a.skeleton, a.max_seconds, a.device_rate)
+        made = sessions_from_bvh(a.bvh, a.skeleton, a.max_seconds, a.device_rate)  # all parsed before any is written
     os.makedirs(a.out, exist_ok=True)
     count = 0
     for stem, sess in made:
         path = os.path.join(a.out, stem + S.FILE_EXTENSION)
-        S.write_session(path, sess, a.samples_per_chunk)
+        S.write_session(path, sess, a.samples_per_chunk, inputs=inputs)
         print(f"{path}: {sess.frame_count / FPS:.2f} s, {len(sess.samples)} samples, {sess.frame_count} frames, "
               f"height {sess.metadata.user_height:.3f} m, {os.path.getsize(path)} bytes")
         count += 1

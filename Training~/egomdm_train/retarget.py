@@ -7,6 +7,7 @@ Output: a ``Motion`` at 60 fps in Unity's axes with the floor at y = 0: rest off
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Dict, Optional
 
 import numpy as np
 
@@ -43,21 +44,37 @@ def to_unity(rot: np.ndarray, pos: np.ndarray, unit_scale: float):
     return _MIRROR_X @ rot @ _MIRROR_X, (pos * unit_scale) * np.array([-1.0, 1.0, 1.0])
 
 
-def reference_motion_row(clip: BvhClip, reference: BvhClip, frame: int) -> np.ndarray:
-    """The reference frame's rotation channels applied to ``clip``'s own skeleton (its offsets and position
-    channels of frame 0), so that the alignment matches this clip's bone directions exactly even when its
-    proportions differ from the reference clip's."""
+def reference_pose_of_clip(reference: BvhClip, frame: int) -> Dict[str, Dict[str, float]]:
+    """A reference clip's pose at ``frame`` as the skeleton maps store it (``reference_pose``): per joint, its
+    rotation channels' values in degrees."""
+    row = reference.motion[min(max(frame, 0), reference.num_frames - 1)]
+    return {j.name: {ch: float(row[j.channel_start + c]) for c, ch in enumerate(j.channels)
+                     if ch.lower().endswith("rotation")}
+            for j in reference.joints if not j.is_end_site and j.channels}
+
+
+def reference_motion_row(clip: BvhClip, pose: Dict[str, Dict[str, float]]) -> np.ndarray:
+    """The reference pose's rotation channels (by joint and channel name) applied to ``clip``'s own skeleton
+    (its offsets and position channels of frame 0), so that the alignment matches this clip's bone directions
+    exactly even when its proportions differ from the reference clip's."""
     row = clip.motion[0].copy()
-    ref_row = reference.motion[min(max(frame, 0), reference.num_frames - 1)]
-    by_name = {j.name: j for j in reference.joints}
     for j in clip.joints:
-        rj = by_name.get(j.name)
+        rj = pose.get(j.name)
         if rj is None:
             continue
         for c, ch in enumerate(j.channels):
-            if ch.lower().endswith("rotation") and ch in rj.channels:
-                row[j.channel_start + c] = ref_row[rj.channel_start + rj.channels.index(ch)]
+            if ch.lower().endswith("rotation") and ch in rj:
+                row[j.channel_start + c] = rj[ch]
     return row
+
+
+def _reference_pose(skel: SkeletonMap, reference: Optional[BvhClip]) -> Dict[str, Dict[str, float]]:
+    if reference is not None:
+        return reference_pose_of_clip(reference, skel.reference_frame)
+    if skel.reference_pose is None:
+        raise ValueError(f"skeleton map {skel.name} has no reference pose (its 'reference_pose'): write it from its "
+                         f"reference clip with python3 -m egomdm_train.skeleton_map --write-reference {skel.name}")
+    return skel.reference_pose
 
 
 def body_forward(pos: np.ndarray) -> np.ndarray:
@@ -84,12 +101,13 @@ def alignment(ref_rot: np.ndarray, ref_pos: np.ndarray) -> np.ndarray:
     return a
 
 
-def retarget_frames(clip: BvhClip, skel: SkeletonMap, reference: BvhClip):
+def retarget_frames(clip: BvhClip, skel: SkeletonMap, reference: Optional[BvhClip] = None):
     """Source-rate (offsets [22,3], local_rot [F,22,4], root [F,3], joint positions [F,22,3]) in Unity metres,
-    before resampling and floor levelling; the positions are the BVH's, for checking our FK against."""
+    before resampling and floor levelling; the positions are the BVH's, for checking our FK against. The
+    alignment pose is the skeleton map's ``reference_pose``, or ``reference``'s frame where a clip is given."""
     node_rot, node_pos = forward_kinematics(clip)
     brot, bpos = to_unity(*skel.mapped(clip, node_rot, node_pos), skel.unit_scale)
-    ref_row = reference_motion_row(clip, reference, skel.reference_frame)[None]
+    ref_row = reference_motion_row(clip, _reference_pose(skel, reference))[None]
     r_rot, r_pos = forward_kinematics(clip, ref_row)
     rrot, rpos = to_unity(*skel.mapped(clip, r_rot, r_pos), skel.unit_scale)
     return retarget_globals(brot, bpos, rrot[0], rpos[0])
@@ -145,6 +163,6 @@ def finish(offsets: np.ndarray, local: np.ndarray, root: np.ndarray, src_fps: fl
     return Motion(offsets=offsets, local_rot=q, root=level_floor(offsets, q, p), fps=TARGET_FPS)
 
 
-def retarget(clip: BvhClip, skel: SkeletonMap, reference: BvhClip, src_fps: float = None) -> Motion:
+def retarget(clip: BvhClip, skel: SkeletonMap, reference: Optional[BvhClip] = None, src_fps: float = None) -> Motion:
     offsets, local, root, _ = retarget_frames(clip, skel, reference)
     return finish(offsets, local, root, clip.fps if src_fps is None else src_fps)

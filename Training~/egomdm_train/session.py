@@ -320,10 +320,11 @@ def to_bytes(session: Session, samples_per_chunk: int = DEFAULT_SAMPLES_PER_CHUN
 
 
 def write_session(path: str, session: Session, samples_per_chunk: int = DEFAULT_SAMPLES_PER_CHUNK,
-                  frames_per_chunk: int = DEFAULT_FRAMES_PER_CHUNK) -> None:
-    data = to_bytes(session, samples_per_chunk, frames_per_chunk)
-    with open(path, "wb") as f:
-        f.write(data)
+                  frames_per_chunk: int = DEFAULT_FRAMES_PER_CHUNK, inputs=()) -> None:
+    """Writes the whole file beside ``path`` and renames it over ``path``, fsync-ed (a recording): a writer
+    stopped midway leaves the previous file whole. An output that is one of ``inputs`` is refused."""
+    from .atomic import write_bytes_atomic
+    write_bytes_atomic(path, to_bytes(session, samples_per_chunk, frames_per_chunk), fsync=True, inputs=inputs)
 
 
 # ---------------------------------------------------------------------------------------------------- reading

@@ -188,3 +188,44 @@ def test_wider_stance_moves_the_ankles_apart_by_the_closed_form_and_keeps_the_fe
     assert augment.STANCE_PROBABILITY == 0.0 and widened() == 0
     monkeypatch.setattr(augment, "STANCE_PROBABILITY", 0.5)
     assert 70 < widened() < 130
+
+
+@have_data
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_committed_reference_pose_is_the_reference_clips_frame_and_retargets_identically(name):
+    skel, ref, clip = _load(name, frames=60)
+    assert skel.reference_pose == retarget.reference_pose_of_clip(ref, skel.reference_frame)
+    a = retarget.retarget(clip, skel, ref)
+    b = retarget.retarget(clip, skel)  # from the map's reference_pose alone
+    for x, y in ((a.offsets, b.offsets), (a.local_rot, b.local_rot), (a.root, b.root)):
+        np.testing.assert_array_equal(x, y)  # the same numbers through the same code: bit for bit
+
+
+def test_a_map_without_reference_pose_is_a_clear_error(tmp_path):
+    import json
+    from egomdm_train.skeleton_map import skeleton_path
+    d = json.load(open(skeleton_path("bandai"), encoding="utf-8"))
+    del d["reference_pose"]
+    p = tmp_path / "bare.json"
+    p.write_text(json.dumps(d))
+    skel = load_skeleton_map(str(p))
+    assert skel.reference_pose is None
+    clip = bvh.parse_bvh_text(_bandai_like_bvh(3))
+    with pytest.raises(ValueError, match="has no reference pose.*--write-reference"):
+        retarget.retarget(clip, skel)
+
+
+def test_with_reference_pose_keeps_the_rest_of_the_map_text():
+    from egomdm_train.skeleton_map import skeleton_path, with_reference_pose
+    text = open(skeleton_path("bandai"), encoding="utf-8").read()
+    pose = {"Hips": {"Zrotation": 0.1 + 0.2, "Xrotation": -1e-300, "Yrotation": 90.0}}
+    out = with_reference_pose(text, pose)
+    assert out.startswith(text[:text.index('"reference_pose"')])
+    assert __import__("json").loads(out)["reference_pose"] == pose
+    assert with_reference_pose(out, load_skeleton_map("bandai").reference_pose) == text
+
+
+def _bandai_like_bvh(frames, frame_time=1 / 30):
+    """A BVH on Bandai's joint names, written here (no dataset needed); see test_make_sessions for its use."""
+    from bvh_fixtures import bandai_like_bvh
+    return bandai_like_bvh(frames, frame_time)
