@@ -160,6 +160,7 @@ class ReadResult:
     chunks: List[ChunkInfo]
     minor_version: int
     skipped_unknown_chunks: int
+    crc_bytes: int = 0  # bytes the reader fed to CRC-32: the work of reading, linear in the file's size
 
     @property
     def is_clean(self) -> bool:
@@ -395,8 +396,9 @@ def _type_name(t: bytes) -> str:
     return "".join(chr(b) if 0x20 <= b < 0x7F else "?" for b in t)
 
 
-def _try_chunk(data: bytes, pos: int):
-    """(ok, type, sequence, length, failure kind, why) for the chunk at ``pos``, checks in the C# order."""
+def _try_chunk(data: bytes, pos: int, crc_of=None):
+    """(ok, type, sequence, length, failure kind, why) for the chunk at ``pos``, checks in the C# order.
+    ``crc_of(pos, length)`` gives the CRC of the chunk's type, header and payload (default: computed here)."""
     available = len(data) - pos
     if data[pos:pos + min(4, available)] != CHUNK_SYNC[:min(4, available)]:
         return False, b"", 0, 0, "BadSync", 'no chunk sync marker "CHNK" where a chunk should start'
@@ -410,23 +412,112 @@ def _try_chunk(data: bytes, pos: int):
         return (False, type_, sequence, length, "TruncatedChunk",
                 f"file ends inside chunk {_type_name(type_)} #{sequence} ({available} of {CHUNK_OVERHEAD + length} bytes present)")
     stored = struct.unpack_from("<I", data, pos + CHUNK_HEADER_SIZE + length)[0]
-    actual = crc32(data[pos + 4:pos + CHUNK_HEADER_SIZE + length])
+    actual = crc_of(pos, length) if crc_of is not None else crc32(data[pos + 4:pos + CHUNK_HEADER_SIZE + length])
     if stored != actual:
         return (False, type_, sequence, length, "CrcMismatch",
                 f"CRC mismatch in chunk {_type_name(type_)} #{sequence} (stored 0x{stored:08X}, computed 0x{actual:08X})")
     return True, type_, sequence, length, None, None
 
 
-def _find_next_chunk(data: bytes, start: int) -> int:
-    at = start
-    while at + CHUNK_OVERHEAD <= len(data):
-        hit = data.find(CHUNK_SYNC, at)
-        if hit < 0:
-            return -1
-        if _try_chunk(data, hit)[0]:
-            return hit
-        at = hit + 1
-    return -1
+# ---- resynchronisation in linear time
+#
+# After a damaged chunk the reader resumes at the first later "CHNK" that starts an intact chunk. Checking each
+# candidate by computing its CRC costs its claimed length, so a file full of headers that each claim the rest
+# of the file would take time in the square of its size. Instead every candidate's CRC comes from prefix CRCs:
+# with F(k) the CRC-32 of the file's first k bytes, the CRC of bytes [a, b) is F(b) xor Z_(b-a)(F(a)), where
+# Z_n (appending n zero bytes to the CRC register, as zlib's crc32_combine) is linear over GF(2). One pass
+# computes F at every candidate's two ends, and Z_n is applied to all candidates at once, one power of two of
+# n at a time, each power as four 256-entry tables. The findings are the same as checking each candidate.
+
+_ZERO_POWERS = 25  # 2^25 bytes > the largest chunk a CRC covers (12 + MAX_PAYLOAD_LENGTH)
+_zero_tables: List[np.ndarray] = []
+
+
+def _zero_operator_tables() -> List[np.ndarray]:
+    """[k] -> (4, 256) uint32: Z_(2^k) applied to byte q of a CRC value is table[k][q][byte]."""
+    if _zero_tables:
+        return _zero_tables
+    bits = np.arange(32, dtype=np.uint64)
+    one_zero = zlib.crc32(b"\0", 0)
+    columns = np.array([zlib.crc32(b"\0", 1 << int(i)) ^ one_zero for i in bits], dtype=np.uint32)  # Z_1 e_i
+    byte = np.arange(256, dtype=np.uint32)
+    for _ in range(_ZERO_POWERS):
+        table = np.zeros((4, 256), dtype=np.uint32)
+        for q in range(4):
+            for bit in range(8):
+                table[q] ^= np.where((byte >> bit) & 1 != 0, columns[8 * q + bit], np.uint32(0))
+        _zero_tables.append(table)
+        columns = _apply_zero_table(table, columns)  # Z_(2^(k+1)) e_i = Z_(2^k) Z_(2^k) e_i
+    return _zero_tables
+
+
+def _apply_zero_table(table: np.ndarray, v: np.ndarray) -> np.ndarray:
+    return (table[0][v & 0xFF] ^ table[1][(v >> 8) & 0xFF] ^ table[2][(v >> 16) & 0xFF] ^ table[3][v >> 24])
+
+
+def crc32_of_ranges(data: bytes, starts: np.ndarray, ends: np.ndarray) -> Tuple[np.ndarray, int]:
+    """CRC-32 of ``data[starts[i]:ends[i]]`` for every i, in time linear in len(data) + len(starts) however the
+    ranges overlap; also returns the bytes fed to zlib (at most len(data))."""
+    starts, ends = np.asarray(starts, dtype=np.int64), np.asarray(ends, dtype=np.int64)
+    if len(starts) == 0:
+        return np.zeros(0, dtype=np.uint32), 0
+    points = np.unique(np.concatenate([starts, ends]))
+    prefix = np.empty(len(points), dtype=np.uint32)
+    view, c, prev = memoryview(data), 0, 0
+    for i, p in enumerate(points.tolist()):
+        c = zlib.crc32(view[prev:p], c)
+        prefix[i] = c
+        prev = p
+    fa = prefix[np.searchsorted(points, starts)]
+    fb = prefix[np.searchsorted(points, ends)]
+    n = ends - starts
+    shifted = fa.copy()
+    for k, table in enumerate(_zero_operator_tables()):
+        sel = ((n >> k) & 1) != 0
+        if sel.any():
+            shifted[sel] = _apply_zero_table(table, shifted[sel])
+    return fb ^ shifted, prev
+
+
+class _ChunkScanner:
+    """Every "CHNK" in the file with its chunk's CRC (where its claimed length fits in the file), computed once in
+    linear time: which candidates start an intact chunk, and the CRC any later check of one of them needs."""
+
+    def __init__(self, data: bytes):
+        self.data = data
+        raw = np.frombuffer(data, dtype=np.uint8)
+        if len(raw) >= 4:
+            s0, s1, s2, s3 = CHUNK_SYNC
+            hits = np.flatnonzero((raw[:-3] == s0) & (raw[1:-2] == s1) & (raw[2:-1] == s2) & (raw[3:] == s3))
+        else:
+            hits = np.zeros(0, dtype=np.int64)
+        self.hits = hits.astype(np.int64)
+        self.crc = np.zeros(len(hits), dtype=np.uint32)
+        self.valid = np.zeros(len(hits), dtype=bool)
+        whole_header = self.hits + CHUNK_HEADER_SIZE <= len(data)
+        idx = np.flatnonzero(whole_header)
+        h = self.hits[idx]
+        length = np.zeros(len(h), dtype=np.int64)
+        for b in range(4):
+            length |= raw[h + 12 + b].astype(np.int64) << (8 * b)
+        fits = (length <= MAX_PAYLOAD_LENGTH) & (h + CHUNK_OVERHEAD + length <= len(data))
+        idx, h, length = idx[fits], h[fits], length[fits]
+        end = h + CHUNK_HEADER_SIZE + length
+        crc, self.bytes_scanned = crc32_of_ranges(data, h + 4, end)
+        stored = np.zeros(len(h), dtype=np.uint32)
+        for b in range(4):
+            stored |= raw[end + b].astype(np.uint32) << np.uint32(8 * b)
+        self.crc[idx] = crc
+        self.valid[idx] = crc == stored
+        self.intact = self.hits[self.valid]
+
+    def crc_of(self, pos: int, length: int) -> int:
+        return int(self.crc[np.searchsorted(self.hits, pos)])
+
+    def next_intact(self, start: int) -> int:
+        """The first intact chunk at or after ``start``, or -1."""
+        i = int(np.searchsorted(self.intact, start))
+        return int(self.intact[i]) if i < len(self.intact) else -1
 
 
 class _State:
@@ -442,6 +533,7 @@ class _State:
         self.end_counts = (0, 0)
         self.end_offset = self.end_sequence = 0
         self.skipped_unknown = 0
+        self.crc_bytes = 0
 
     def add(self, kind, offset, length, sequence, message):
         self.damage.append(Damage(kind, int(offset), int(length), int(sequence), message))
@@ -565,11 +657,14 @@ def read_bytes(data: bytes) -> ReadResult:
             minor = minor_read
 
     pos, expected, after_loss = HEADER_SIZE, 0, False
+    scanner: Optional[_ChunkScanner] = None
     while pos < len(data):
         if st.saw_end:
             st.add("TrailingData", pos, len(data) - pos, -1, f"{len(data) - pos} bytes after the END chunk ignored")
             break
-        ok, type_, sequence, length, failure, why = _try_chunk(data, pos)
+        ok, type_, sequence, length, failure, why = _try_chunk(data, pos, scanner.crc_of if scanner else None)
+        if scanner is None and (ok or failure == "CrcMismatch"):
+            st.crc_bytes += CHUNK_HEADER_SIZE - 4 + length
         if ok:
             if not (sequence == expected or (after_loss and sequence == expected + 1)):
                 tail = f": chunks {expected}..{sequence - 1} lost" if sequence > expected else ": out of order"
@@ -579,7 +674,10 @@ def read_bytes(data: bytes) -> ReadResult:
             st.chunks.append(ChunkInfo(pos, type_, sequence, length, used))
             pos += CHUNK_OVERHEAD + length
             continue
-        nxt = _find_next_chunk(data, pos + 1)
+        if scanner is None:  # the first damage: index every candidate once
+            scanner = _ChunkScanner(data)
+            st.crc_bytes += scanner.bytes_scanned
+        nxt = scanner.next_intact(pos + 1)
         lost = (len(data) if nxt < 0 else nxt) - pos
         tail = f"; nothing readable in the last {lost} bytes" if nxt < 0 else f"; skipped {lost} bytes, resumed at byte {nxt}"
         st.add(failure, pos, lost, expected, why + tail)
@@ -601,7 +699,7 @@ def read_bytes(data: bytes) -> ReadResult:
                f"{st.recorded_samples} and {st.recorded_frames} were found")
     samples = np.concatenate(st.samples) if st.samples else np.zeros(0, SAMPLE_DTYPE)
     frames = np.concatenate(st.frames) if st.frames else np.zeros(0, BODY_DTYPE)
-    return ReadResult(Session(st.metadata, samples, frames), st.damage, st.chunks, minor, st.skipped_unknown)
+    return ReadResult(Session(st.metadata, samples, frames), st.damage, st.chunks, minor, st.skipped_unknown, st.crc_bytes)
 
 
 def read_session(path: str) -> ReadResult:
