@@ -121,6 +121,12 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     p.add_argument("--query-stride", type=int, default=8, help="every N-th frame of the split is looked up")
     p.add_argument("--json", default=None, help="also write the figures to this file")
     a = p.parse_args(argv)
+    from .atomic import SameFileError, atomic_open, refuse_input_as_output
+    if a.json:
+        try:
+            refuse_input_as_output(a.json, [a.data], "--json")
+        except SameFileError as e:
+            p.error(str(e))
     if a.pool_stride < 1 or a.query_stride < 1:
         p.error("strides must be at least 1")
     if not os.path.isfile(a.data):
@@ -139,7 +145,7 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
         p.error(f"{a.data}: {e}")
     print(format_table(rows))
     if a.json:
-        with open(a.json, "w", encoding="utf-8") as f:
+        with atomic_open(a.json, "w", inputs=[a.data], encoding="utf-8") as f:
             json.dump({"split": a.split, "pool_stride": a.pool_stride, "query_stride": a.query_stride, "styles": rows},
                       f, indent=2)
 

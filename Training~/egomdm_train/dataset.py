@@ -270,9 +270,9 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
         "meta_json": np.array(json.dumps(info)),
     })
     os.makedirs(os.path.dirname(os.path.abspath(out)) or ".", exist_ok=True)
-    tmp = out + ".tmp.npz"  # numpy appends .npz to names without it
-    np.savez(tmp, **arrays)
-    os.replace(tmp, out)
+    from .atomic import atomic_open
+    with atomic_open(out, "wb") as f:  # a file object: numpy appends nothing to its name
+        np.savez(f, **arrays)
     log(f"[dataset] wrote {out}: {total} frames, {len(meta['len'])} entries from {used} clips, "
         f"{info['build_seconds']:.0f} s", flush=True)
     for label, s in stats.items():

@@ -305,6 +305,12 @@ def main(argv=None) -> int:
         ap.error("--by-style and --by-height group the same table: choose one")
     if a.calls is not None and not 1 <= a.calls <= min(a.steps):
         ap.error(f"--calls must be in 1..{min(a.steps)} (the smallest --steps), got {a.calls}")
+    from .atomic import SameFileError, refuse_input_as_output
+    if a.json:
+        try:  # checked before the run, not after it
+            refuse_input_as_output(a.json, [a.data, a.model, a.baseline], "--json")
+        except SameFileError as e:
+            ap.error(str(e))
 
     import torch
     torch.set_num_threads(1)
@@ -331,7 +337,8 @@ def main(argv=None) -> int:
     if a.per_joint:
         print("\n" + report["joint_table"])
     if a.json:
-        with open(a.json, "w", encoding="utf-8") as f:
+        from .atomic import atomic_open
+        with atomic_open(a.json, "w", inputs=[a.data, a.model, a.baseline], encoding="utf-8") as f:
             json.dump(report, f, indent=1)
     return 0
 

@@ -23,6 +23,7 @@ import numpy as np
 import onnx
 import torch
 
+from .atomic import atomic_open, atomic_path
 from .config import ModelConfig, TrainConfig, load_config, resolve_path, to_dict
 from .diffusion import T
 from .golden_format import GOLDEN_DIR
@@ -51,8 +52,8 @@ def _onnx_export(module: torch.nn.Module, args, path: str, inputs, outputs) -> N
     if "dynamo" in inspect.signature(torch.onnx.export).parameters:
         kwargs["dynamo"] = False  # torch 2.x: the TorchScript exporter honours opset 15 and the names
     module.eval()
-    with torch.no_grad():
-        torch.onnx.export(module, args, path, **kwargs)
+    with torch.no_grad(), atomic_path(path) as tmp:
+        torch.onnx.export(module, args, tmp, **kwargs)
 
 
 def _pin_widths(path: str, widths: Dict[str, int]) -> None:
@@ -65,7 +66,8 @@ def _pin_widths(path: str, widths: Dict[str, int]) -> None:
             if len(dims) == 2:
                 dims[1].ClearField("dim_param")
                 dims[1].dim_value = widths[v.name]
-    onnx.save(g, path)
+    with atomic_path(path) as tmp:
+        onnx.save(g, tmp)
 
 
 def _check_io(model: onnx.ModelProto, expected: Dict[str, int], kind: str, where: str) -> None:
@@ -150,7 +152,7 @@ def export_model(model: EgoMDM, out_dir: str, info: Optional[Dict] = None) -> Di
         "operators": ops,
         "training": info or {},
     }
-    with open(os.path.join(out_dir, MANIFEST_FILE), "w", encoding="utf-8", newline="\n") as f:
+    with atomic_open(os.path.join(out_dir, MANIFEST_FILE), "w", encoding="utf-8", newline="\n") as f:
         json.dump(manifest, f, indent=1)
         f.write("\n")
     diff = _compare_onnxruntime(enc_path, den_path, model)

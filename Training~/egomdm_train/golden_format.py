@@ -21,9 +21,10 @@ def _fmt(v) -> str:
 
 def write_golden(name: str, entries: Mapping[str, Iterable], header: str = "", directory: str = GOLDEN_DIR) -> str:
     """Writes ``entries`` (key -> numbers) to ``directory/name``; returns the path."""
+    from .atomic import atomic_open
     os.makedirs(directory, exist_ok=True)
     path = os.path.join(directory, name)
-    with open(path, "w", encoding="utf-8", newline="\n") as f:
+    with atomic_open(path, "w", encoding="utf-8", newline="\n") as f:  # a failed run leaves the old file whole
         for line in header.splitlines():
             f.write("# " + line + "\n")
         for key, values in entries.items():

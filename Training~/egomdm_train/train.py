@@ -20,6 +20,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 import torch
 
+from .atomic import atomic_open
 from .config import REPO_ROOT, TrainConfig, load_config, resolve_path, to_dict
 from .diffusion import Schedule, ddim_sample
 from .body import default_offsets
@@ -313,9 +314,9 @@ def lr_at(cfg: TrainConfig, step: int, progress: float) -> float:
 
 
 def save_checkpoint(path: str, state: Dict) -> None:
-    tmp = path + ".tmp"
-    torch.save(state, tmp)
-    os.replace(tmp, path)
+    from .atomic import atomic_path
+    with atomic_path(path, fsync=True) as tmp:  # hours of training: the old checkpoint stays until this one is whole
+        torch.save(state, tmp)
 
 
 def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[float] = None, resume: bool = False,
@@ -352,7 +353,7 @@ def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[fl
         for k, v in s.items():
             if torch.is_tensor(v):
                 s[k] = v.to(dev)
-    with open(os.path.join(run_dir, "config.json"), "w", encoding="utf-8") as f:
+    with atomic_open(os.path.join(run_dir, "config.json"), "w", encoding="utf-8") as f:
         json.dump(to_dict(cfg), f, indent=2)
     enc_p, den_p = parameter_split(model)
     if not quiet:
