@@ -19,6 +19,7 @@ from . import body as B
 from . import rotations as R
 from . import sample as S
 from .golden_format import GOLDEN_DIR, write_golden
+from .layout import X_DIM
 
 NAME = "decode.txt"
 
@@ -89,7 +90,7 @@ def cases():
     x, dev = _gt_case(rng, o, np.array([-0.5, 0.9, 0.7]), -2.5)
     dev = dev.copy()
     dev[1, :3] += (3.0, -1.0, 2.0)
-    add("masked_left_noisy", x + rng.normal(scale=0.02, size=125), dev, tracked=(0.0, 1.0))
+    add("masked_left_noisy", x + rng.normal(scale=0.02, size=X_DIM), dev, tracked=(0.0, 1.0))
     # 2: right wrist target far out of reach (tracked controller 2 m away)
     x, dev = _gt_case(rng, o, np.array([1.0, 0.92, 0.0]), 1.3)
     dev = dev.copy()
@@ -113,17 +114,17 @@ def cases():
     add("degenerate_targets", x, dev, tracked=(0.0, 1.0))
     # 5: raw network-like output: unnormalised rot6d, twist (cos, sin) off the unit circle, lengths off
     x, dev = _gt_case(rng, o, np.array([-1.0, 0.85, -0.3]), -0.9)
-    x = x * rng.uniform(0.8, 1.25, size=125) + rng.normal(scale=0.03, size=125)
+    x = x * rng.uniform(0.8, 1.25, size=X_DIM) + rng.normal(scale=0.03, size=X_DIM)
     add("raw_output", x, dev)
     # 6: all-zero sample (degenerate rot6d -> identity), controllers tracked
     x, dev = _gt_case(rng, o, np.array([0.0, 0.9, 0.0]), 2.0)
-    add("zero_sample", np.zeros(125), dev)
+    add("zero_sample", np.zeros(X_DIM), dev)
     # 7: frame yaw near pi with a far origin, partial target weight irrelevant (defaults), both tracked
     x, dev = _gt_case(rng, o, np.array([5.0, 1.0, -7.0]), 3.1)
-    add("far_origin_yaw_pi", x + rng.normal(scale=0.005, size=125), dev)
+    add("far_origin_yaw_pi", x + rng.normal(scale=0.005, size=X_DIM), dev)
     # 8: the HMD 12 cm below and 5 cm beside the network's head: the anchor moves the torso, the knees bend
     x, dev = _gt_case(rng, o, np.array([0.4, 0.93, 0.2]), -0.6)
-    add("hmd_below_head", x + rng.normal(scale=0.005, size=125), dev, hmd_shift=(0.05, -0.12, 0.0))
+    add("hmd_below_head", x + rng.normal(scale=0.005, size=X_DIM), dev, hmd_shift=(0.05, -0.12, 0.0))
     # 9: the HMD 25 cm above: the legs cannot follow (reach clamp), the arms still reach their controllers
     x, dev = _gt_case(rng, o, np.array([-0.2, 0.9, -0.4]), 1.9)
     add("hmd_above_reach", x, dev, hmd_shift=(0.0, 0.25, 0.0))

@@ -16,6 +16,7 @@ import torch
 
 from .diffusion import cosine_alphabar, ddim_sample, ddim_taus
 from .golden_format import GOLDEN_DIR, write_golden
+from .layout import COND_DIM, X_DIM
 
 SCHEDULE_KS = (1, 2, 5, 10, 50, 100, 1000)
 
@@ -39,7 +40,7 @@ def golden_sequence_cond(model, frames: int = SEQ_FRAMES) -> np.ndarray:
     position masked on frames 4..6, built with the trainer's own apply_mask."""
     from .masking import apply_mask
     mean, std = model.cond_mean.numpy().astype(np.float64), model.cond_std.numpy().astype(np.float64)
-    k = np.arange(69)
+    k = np.arange(COND_DIM)
     cond = np.stack([mean + 0.5 * std * np.sin(0.3 * f + 0.7 * k) for f in range(frames)]).astype(np.float32)
     cond[:, 47:] = mean[47:]
     mask = np.ones((frames, 2), dtype=np.float32)
@@ -56,7 +57,7 @@ def write_model_golden(model, out_dir: str = GOLDEN_DIR) -> str:
     cond[33:39] += rng.normal(0, 0.05, 6).astype(np.float32)
     cond[45] = 1.0
     h = rng.uniform(-0.8, 0.8, model.hidden).astype(np.float32)
-    x_t = rng.normal(0, 1, 125).astype(np.float32)
+    x_t = rng.normal(0, 1, X_DIM).astype(np.float32)
     t = np.array([399.0], dtype=np.float32)
     ctx, h_out = model.encoder_step(torch.from_numpy(cond)[None], torch.from_numpy(h)[None])
     x0 = model.denoise(torch.from_numpy(x_t)[None], torch.from_numpy(t)[None], ctx)

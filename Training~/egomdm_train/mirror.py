@@ -23,6 +23,7 @@ import numpy as np
 
 from . import body as B
 from . import sample as S
+from .layout import COND_DIM
 
 # Left/right twins of the 22 joints (the rest map to themselves).
 JOINT_TWIN = np.arange(B.NUM_JOINTS)
@@ -54,7 +55,7 @@ def _cond_map():
     blocks += [(45, 46, (1.0,)), (46, 45, (1.0,))]
     # body: height, then bone lengths L_1..L_21 (entry 47 + j is L_j)
     blocks += [(47 + j, 47 + int(JOINT_TWIN[j]), (1.0,)) for j in range(1, B.NUM_JOINTS)]
-    return _build(69, blocks)
+    return _build(COND_DIM, blocks)
 
 
 def _x_map():

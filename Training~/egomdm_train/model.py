@@ -17,13 +17,8 @@ import torch.nn.functional as F
 
 from .config import ModelConfig
 
-COND_DIM = 69
-X_DIM = 125
-REST = slice(0, 33)
-LEFT_POS = slice(33, 39)
-RIGHT_POS = slice(39, 45)
-MASK = slice(45, 47)
-BODY = slice(47, 69)
+from .layout import BODY, COND_DIM, LEFT_POS, MASK, REST, RIGHT_POS, X_DIM  # noqa: F401 (re-exported)
+
 COND_STD_FLOOR = 1e-2  # e.g. the head's canonical x/z are ~0 in training: runtime rounding must not blow up
 X_STD_FLOOR = 1e-3
 COND_CLAMP = 8.0       # normalised inputs beyond this are outliers; clamping keeps the recurrent state sane

@@ -13,27 +13,17 @@ from . import canonical as C
 from . import devices as D
 from . import rotations as R
 
-X_DIM = 125
+# ---- layout (model.md "Sample layout"; one source: layout.py) -------------------------------------------
+from .layout import (CONTACT_JOINTS, CONTACTS, END_ROT, END_ROT_JOINTS, PELVIS_POS, REL_POS,  # noqa: E402,F401
+                     REL_POS_JOINTS, RELATIVE_POSITIONS, TORSO_ROT, TORSO_ROT_JOINTS, TORSO_ROTATIONS, TWIST,
+                     TWIST_JOINTS, TWISTS, WRIST_IN_CTRL, X_DIM)
 
-# ---- layout (model.md "Sample layout") -------------------------------------------------------------------
-CONTACT_JOINTS = (7, 8, 10, 11)                    # L_ankle, R_ankle, L_foot, R_foot
-CONTACTS = slice(0, 4)
-PELVIS_POS = slice(4, 7)
-TORSO_ROT_JOINTS = (0, 3, 6, 9, 12, 15, 13, 14)    # pelvis (canonical global), then local rotations
-TORSO_ROT = slice(7, 55)
-END_ROT_JOINTS = (20, 21, 7, 8)                    # L_wrist, R_wrist, L_ankle, R_ankle (local)
-END_ROT = slice(55, 79)
-REL_POS_JOINTS = (18, 19, 20, 21, 4, 5, 7, 8)
-REL_POS = slice(79, 103)
-WRIST_IN_CTRL = slice(103, 109)
-TWIST_JOINTS = (16, 17, 18, 19, 1, 2, 4, 5)
-TWIST = slice(109, 125)
-
-# Joints whose local rotation comes straight from a rot6d block (the rest come from the IK or are identity).
+# Joints whose local rotation comes straight from a rot6d block (the rest come from the IK or are identity);
+# the end rotations follow the torso ones, so one table of starts covers both.
 _ROT6D_JOINTS = TORSO_ROT_JOINTS + END_ROT_JOINTS
-_ROT6D_START = {j: 7 + 6 * i for i, j in enumerate(_ROT6D_JOINTS)}
-_REL_START = {j: 79 + 3 * i for i, j in enumerate(REL_POS_JOINTS)}
-_TWIST_START = {j: 109 + 2 * i for i, j in enumerate(TWIST_JOINTS)}
+_ROT6D_START = {j: TORSO_ROTATIONS + 6 * i for i, j in enumerate(_ROT6D_JOINTS)}
+_REL_START = {j: RELATIVE_POSITIONS + 3 * i for i, j in enumerate(REL_POS_JOINTS)}
+_TWIST_START = {j: TWISTS + 2 * i for i, j in enumerate(TWIST_JOINTS)}
 
 # Contact ground truth: a joint moving less than this per 60 Hz frame is in contact.
 CONTACT_SPEED_PER_FRAME = 0.01

@@ -14,7 +14,8 @@ import torch
 
 from .config import config_from_dict
 from .diffusion import cosine_alphabar, ddim_sample
-from .model import X_DIM, EgoMDM
+from .layout import COND_DIM, X_DIM
+from .model import EgoMDM
 
 DEFAULT_STEPS = 5
 _MULT = 6364136223846793005
@@ -137,8 +138,8 @@ def predict_sequence(model: EgoMDM, cond: np.ndarray, steps: Optional[int] = DEF
     one call with x = 0, t = 0.
     """
     cond = np.asarray(cond, dtype=np.float32)
-    if cond.ndim != 2 or cond.shape[1] != 69:
-        raise ValueError(f"cond must be [n, 69], got {cond.shape}")
+    if cond.ndim != 2 or cond.shape[1] != COND_DIM:
+        raise ValueError(f"cond must be [n, {COND_DIM}], got {cond.shape}")
     n = cond.shape[0]
     if n == 0:
         return np.zeros((0, X_DIM), dtype=np.float32)

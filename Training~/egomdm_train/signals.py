@@ -8,7 +8,8 @@ import numpy as np
 from . import canonical
 from . import rotations as R
 
-COND_DIM = 69
+from .layout import COND_DIM  # noqa: F401 (re-exported)
+
 DT = 1.0 / 60.0
 
 
