@@ -707,118 +707,16 @@ def read_session(path: str) -> ReadResult:
         return read_bytes(f.read())
 
 
-# ---------------------------------------------------------------------------------------------------- golden files
-
-GOLDEN_SAMPLES_PER_CHUNK, GOLDEN_FRAMES_PER_CHUNK = 4, 2
-PYTHON_GOLDEN_NAME = "python_written.egosession"
-CSHARP_LIVE_NAME = "csharp_live.egosession"
-
-
-def golden_metadata() -> SessionMetadata:
-    """Mirrors Tests/Editor/Core/Session/SessionTestData.cs: dyadic values, exact in float32 on both sides."""
-    m = SessionMetadata.for_head_and_controllers(72.0)
-    m.devices[0] = DeviceInfo("HMD \u00f6", 72.0)
-    m.creation_time_unix = 1700000000.5
-    m.user_height = 1.75
-    m.body_frame_rate = 60.0
-    j = np.arange(NUM_JOINTS)  # integers, so that -0 stays +0.0 as in the C# formulas
-    m.rest_offsets = np.stack([j / 32, -j / 64, 0 * j], axis=1).astype(np.float32)
-    m.model_hash = "sha256:00ff"
-    m.tags = [("subject", "golden"), ("note", "Gr\u00fc\u00dfe \u2713")]
-    return m
-
-
-def golden_sample(i: int) -> np.ndarray:
-    rot = (0.0, 0.0, 0.0, 1.0) if i % 2 == 0 else (0.5, -0.5, 0.5, 0.5)
-    return make_samples(i % 3, i / 64.0, (i / 8, 1 + i / 16, -i / 32), rot, i % 4 != 3)
-
-
-def golden_frame(f: int) -> np.ndarray:
-    j = np.arange(NUM_JOINTS)  # integers, so that -0 stays +0.0 as in the C# formulas
-    joints = np.stack([j / 16, f / 2 + j / 32, -j / 64], axis=1)
-    rot = np.where(((j + f) % 2 == 0)[:, None], [0.0, 0.0, 0.0, 1.0], [0.5, 0.5, -0.5, 0.5])
-    return make_frames(f / 60.0, (f / 4, 0.875, f / 8), joints, rot)
-
-
-def golden_session(sample_count: int = 10, frame_count: int = 3) -> Session:
-    samples = np.concatenate([golden_sample(i) for i in range(sample_count)]) if sample_count else np.zeros(0, SAMPLE_DTYPE)
-    frames = np.concatenate([golden_frame(f) for f in range(frame_count)]) if frame_count else np.zeros(0, BODY_DTYPE)
-    return Session(golden_metadata(), samples, frames)
-
-
-DAMAGE_GOLDEN_NAME = "damage.txt"
-DAMAGE_CASES = 60
-
-
-def damage_cases(data: bytes, count: int = DAMAGE_CASES, seed: int = 11):
-    """Deterministic damaged variants of ``data``: (cut length or -1, [(position, xor mask), ...]).
-
-    Cases cycle through a truncation, one to three bit flips, and an overwritten run of up to 24 bytes.
-    """
-    rng = np.random.default_rng(seed)
-    cases = []
-    for k in range(count):
-        mode = k % 3
-        if mode == 0:
-            cases.append((int(rng.integers(0, len(data))), []))
-        elif mode == 1:
-            bits = rng.integers(0, len(data) * 8, int(rng.integers(1, 4)))
-            cases.append((-1, [(int(b) >> 3, 1 << (int(b) & 7)) for b in bits]))
-        else:
-            n = int(rng.integers(1, 25))
-            at = int(rng.integers(0, len(data) - n))
-            masks = rng.integers(1, 256, n)
-            cases.append((-1, [(at + i, int(m)) for i, m in enumerate(masks)]))
-    return cases
-
-
-def apply_damage(data: bytes, cut: int, xors) -> bytes:
-    b = bytearray(data if cut < 0 else data[:cut])
-    for pos, mask in xors:
-        b[pos] ^= mask
-    return bytes(b)
-
-
-def write_golden(directory: str) -> str:
-    """The Python-written session and the expected findings for damaged copies of it (checked by the C# reader)."""
-    import os
-    from .golden_format import write_golden as write_text
-    os.makedirs(directory, exist_ok=True)
-    path = os.path.join(directory, PYTHON_GOLDEN_NAME)
-    write_session(path, golden_session(), GOLDEN_SAMPLES_PER_CHUNK, GOLDEN_FRAMES_PER_CHUNK)
-    with open(path, "rb") as f:
-        data = f.read()
-    entries = {}
-    for k, (cut, xors) in enumerate(damage_cases(data)):
-        entries[f"case{k}_cut"] = [cut]
-        entries[f"case{k}_xor"] = [v for pair in xors for v in pair] or [-1]
-        try:
-            r = read_bytes(apply_damage(data, cut, xors))
-        except SessionFormatError:
-            entries[f"case{k}_refused"] = [1]
-            continue
-        entries[f"case{k}_damage"] = [v for d in r.damage
-                                      for v in (DAMAGE_KINDS.index(d.kind), d.offset, d.length, d.sequence)] or [-1]
-        entries[f"case{k}_counts"] = [len(r.session.samples), r.session.frame_count, len(r.chunks)]
-    write_text(os.path.join("session", DAMAGE_GOLDEN_NAME), entries, directory=os.path.dirname(directory),
-               header=f"Damaged copies of {PYTHON_GOLDEN_NAME} and what the Python reader finds in them "
-                      "(egomdm_train.session.write_golden).\n"
-                      "cut: file length kept (-1 = all); xor: position, mask pairs (-1 = none); "
-                      "damage: (kind index in SessionDamageKind order, offset, length, sequence) per finding "
-                      "(-1 = none); counts: samples, frames, intact chunks; refused: not a session.")
-    return path
-
-
 if __name__ == "__main__":
     import argparse
     import os
-    ap = argparse.ArgumentParser(description="Inspect a .egosession, or write the Python golden session file.")
+    ap = argparse.ArgumentParser(description="Inspect a .egosession (--write-golden: egomdm_train.golden_session).")
     ap.add_argument("path", nargs="?", help="session file to inspect")
-    ap.add_argument("--write-golden", action="store_true", help="write Tests/Golden/session/" + PYTHON_GOLDEN_NAME)
+    ap.add_argument("--write-golden", action="store_true", help="write Tests/Golden/session/ (as python3 -m egomdm_train.golden_session)")
     a = ap.parse_args()
-    if a.write_golden:
-        from .golden_format import GOLDEN_DIR
-        print(write_golden(os.path.join(GOLDEN_DIR, "session")))
+    if a.write_golden:  # kept for the C# tests' hint; the writer is egomdm_train.golden_session
+        from .golden_session import main as write_golden_main
+        write_golden_main([])
     if a.path:
         r = read_session(a.path)
         m = r.session.metadata

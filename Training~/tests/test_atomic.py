@@ -9,6 +9,7 @@ import pytest
 
 from egomdm_train import atomic
 from egomdm_train import golden_format as GF
+from egomdm_train import golden_session as G
 from egomdm_train import session as S
 
 TRAINING = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
@@ -48,28 +49,28 @@ def test_a_golden_writer_failing_midway_leaves_the_committed_file(tmp_path, monk
 
 def test_a_session_writer_failing_before_its_rename_leaves_the_old_recording(tmp_path, monkeypatch):
     path = str(tmp_path / "take.egosession")
-    S.write_session(path, S.golden_session(8, 2))
+    S.write_session(path, G.golden_session(8, 2))
     before = open(path, "rb").read()
 
     def no_rename(src, dst):
         raise OSError("power cut")
     monkeypatch.setattr(os, "replace", no_rename)
     with pytest.raises(OSError, match="power cut"):
-        S.write_session(path, S.golden_session(30, 6))
+        S.write_session(path, G.golden_session(30, 6))
     assert open(path, "rb").read() == before and _others(tmp_path, "take.egosession") == []
 
 
 def test_a_session_writer_killed_midway_leaves_the_old_recording(tmp_path):
     """A real kill (SIGKILL: no cleanup runs) after the new bytes are written and before the rename."""
     path = tmp_path / "take.egosession"
-    S.write_session(str(path), S.golden_session(8, 2))
+    S.write_session(str(path), G.golden_session(8, 2))
     before = path.read_bytes()
     child = textwrap.dedent(f"""
         import os, signal, sys
         sys.path.insert(0, {TRAINING!r})
-        from egomdm_train import session as S
+        from egomdm_train import golden_session as G, session as S
         os.replace = lambda src, dst: os.kill(os.getpid(), signal.SIGKILL)
-        S.write_session({str(path)!r}, S.golden_session(300, 40))
+        S.write_session({str(path)!r}, G.golden_session(300, 40))
     """)
     r = subprocess.run([sys.executable, "-c", child], capture_output=True, timeout=60)
     assert r.returncode == -signal.SIGKILL, r.stderr

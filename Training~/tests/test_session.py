@@ -6,6 +6,7 @@ import zlib
 import numpy as np
 import pytest
 
+from egomdm_train import golden_session as G
 from egomdm_train import session as S
 from egomdm_train.golden_format import GOLDEN_DIR
 
@@ -13,7 +14,7 @@ SESSION_GOLDEN = os.path.join(GOLDEN_DIR, "session")
 
 
 def _clean():
-    data = S.to_bytes(S.golden_session(), S.GOLDEN_SAMPLES_PER_CHUNK, S.GOLDEN_FRAMES_PER_CHUNK)
+    data = S.to_bytes(G.golden_session(), G.GOLDEN_SAMPLES_PER_CHUNK, G.GOLDEN_FRAMES_PER_CHUNK)
     r = S.read_bytes(data)
     assert r.is_clean
     return data, r
@@ -41,7 +42,7 @@ def test_crc_check_value_and_table_matches_zlib():
 
 
 def test_round_trip_is_exact():
-    s = S.golden_session(50, 7)
+    s = G.golden_session(50, 7)
     r = S.read_bytes(S.to_bytes(s, 8, 3))
     assert r.is_clean, r.damage
     _assert_sessions_equal(s, r.session)
@@ -58,22 +59,22 @@ def test_canonical_layout():
 
 
 def test_python_golden_is_current_and_clean():
-    path = os.path.join(SESSION_GOLDEN, S.PYTHON_GOLDEN_NAME)
+    path = os.path.join(SESSION_GOLDEN, G.PYTHON_GOLDEN_NAME)
     with open(path, "rb") as f:
         committed = f.read()
-    assert committed == S.to_bytes(S.golden_session(), S.GOLDEN_SAMPLES_PER_CHUNK, S.GOLDEN_FRAMES_PER_CHUNK)
+    assert committed == S.to_bytes(G.golden_session(), G.GOLDEN_SAMPLES_PER_CHUNK, G.GOLDEN_FRAMES_PER_CHUNK)
 
 
 def test_reads_the_csharp_written_crashed_recording():
     """Written by SessionTestData.CrashedLiveRecording (C#): interleaved live chunks, END cut by a 'crash'."""
-    path = os.path.join(SESSION_GOLDEN, S.CSHARP_LIVE_NAME)
+    path = os.path.join(SESSION_GOLDEN, G.CSHARP_LIVE_NAME)
     with open(path, "rb") as f:
         data = f.read()
     r = S.read_bytes(data)
     assert r.kinds() == ["TruncatedChunk", "MissingEnd"]
     assert r.damage[0].sequence == 6 and r.damage[0].offset == len(data) - 18 and r.damage[0].length == 18
     assert [c.type for c in r.chunks] == [b"META", b"DEVS", b"BODY", b"DEVS", b"DEVS", b"BODY"]
-    expected = S.golden_session(12, 4)
+    expected = G.golden_session(12, 4)
     _assert_sessions_equal(expected, r.session)
     # Re-writing what was recovered gives the canonical file of the same content, byte for byte.
     assert S.to_bytes(r.session, 4, 2) == S.to_bytes(expected, 4, 2)
@@ -86,7 +87,7 @@ def test_truncation_inside_a_chunk():
     assert r.kinds() == ["TruncatedChunk", "MissingEnd"]
     d = r.damage[0]
     assert (d.offset, d.length, d.sequence) == (third.offset, 30, 3) and "DEVS #3" in d.message
-    assert r.session.samples.tobytes() == S.golden_session().samples[:8].tobytes()
+    assert r.session.samples.tobytes() == G.golden_session().samples[:8].tobytes()
 
 
 def test_flipped_bit_loses_one_chunk_only():
@@ -97,7 +98,7 @@ def test_flipped_bit_loses_one_chunk_only():
     r = S.read_bytes(bytes(b))
     assert r.kinds() == ["CrcMismatch", "CountMismatch"]
     assert (r.damage[0].offset, r.damage[0].length, r.damage[0].sequence) == (second.offset, 20 + second.payload_length, 2)
-    keep = S.golden_session().samples[[0, 1, 2, 3, 8, 9]]
+    keep = G.golden_session().samples[[0, 1, 2, 3, 8, 9]]
     assert r.session.samples.tobytes() == keep.tobytes() and r.session.frame_count == 3
 
 
@@ -115,7 +116,7 @@ def test_garbage_and_lost_metadata():
 
 
 def test_non_finite_values_fall_back():
-    s = S.golden_session(4, 2)
+    s = G.golden_session(4, 2)
     s.samples["pos"][0, 0] = np.nan
     s.samples["rot"][1, 1] = np.inf
     s.samples["t"][2] = np.nan
@@ -152,7 +153,7 @@ def test_unknown_chunk_skipped_and_versions():
 
 
 def test_seeded_fuzz_recovers_untouched_chunks():
-    s = S.golden_session(60, 9)
+    s = G.golden_session(60, 9)
     data = S.to_bytes(s, 7, 2)
     clean = S.read_bytes(data)
     spans, first_s, first_f = [], 0, 0
@@ -314,8 +315,8 @@ def test_bvh_path_through_retargeting():
 def test_damage_golden_is_current(tmp_path):
     """Tests/Golden/session/damage.txt (checked finding by finding by the C# reader) matches this reader."""
     (tmp_path / "session").mkdir()
-    S.write_golden(str(tmp_path / "session"))
-    for name in (S.DAMAGE_GOLDEN_NAME, S.PYTHON_GOLDEN_NAME):
+    G.write_golden(str(tmp_path / "session"))
+    for name in (G.DAMAGE_GOLDEN_NAME, G.PYTHON_GOLDEN_NAME):
         with open(os.path.join(SESSION_GOLDEN, name), "rb") as committed, open(tmp_path / "session" / name, "rb") as fresh:
             assert committed.read() == fresh.read(), name
 

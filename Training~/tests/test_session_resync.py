@@ -6,6 +6,7 @@ import zlib
 import numpy as np
 import pytest
 
+from egomdm_train import golden_session as G
 from egomdm_train import session as S
 
 
@@ -43,7 +44,7 @@ def _findings(r):
 
 
 def _golden():
-    return S.to_bytes(S.golden_session(40, 8), 5, 2)
+    return S.to_bytes(G.golden_session(40, 8), 5, 2)
 
 
 def _header(type_=b"DEVS", seq=0, length=0):
