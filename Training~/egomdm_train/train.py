@@ -319,198 +319,257 @@ def save_checkpoint(path: str, state: Dict) -> None:
         torch.save(state, tmp)
 
 
-def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[float] = None, resume: bool = False,
-          device: str = "cpu", max_steps: Optional[int] = None, quiet: bool = False) -> Dict:
-    """Trains until the time budget, ``max_steps`` or ``cfg.total_steps``; returns a summary dict."""
+class TrainingRun:
+    """A run in progress: the model, its average and optimiser, where it stands (step, epoch, window cursor) and
+    the running figures; ``checkpoint()`` is what ``last.pt`` and ``best.pt`` hold, so ``--resume`` continues it."""
+
+    def __init__(self, cfg: TrainConfig, data: MotionData, run_dir: str, device: torch.device,
+                 minutes: Optional[float], max_steps: Optional[int]):
+        self.cfg, self.data, self.run_dir, self.device, self.max_steps = cfg, data, run_dir, device, max_steps
+        self.last_path, self.best_path = os.path.join(run_dir, "last.pt"), os.path.join(run_dir, "best.pt")
+        self.log_path = os.path.join(run_dir, "log.jsonl")
+        self.model = build_model(cfg, data)
+        self.opt = torch.optim.AdamW(self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+        self.ema: Optional[torch.nn.Module] = None
+        self.step, self.epoch, self.cursor, self.elapsed_before, self.best = 0, 0, 0, 0.0, float("inf")
+        self.minutes = minutes
+        self.frames_done, self.loss_ema, self.vel_ema = 0, None, None
+        self.history: List[Dict] = []
+        self.start = time.time()
+
+    @property
+    def budget_s(self) -> Optional[float]:
+        return None if self.minutes is None else self.elapsed_before + self.minutes * 60.0
+
+    def elapsed(self) -> float:
+        return self.elapsed_before + time.time() - self.start
+
+    def lr_progress(self) -> float:
+        # The cosine follows the planned length (steps or time budget); --max-steps only stops early, so a
+        # run cut into pieces with --resume follows the same schedule as one uninterrupted run.
+        parts = [self.step / self.cfg.total_steps]
+        if self.budget_s:
+            parts.append(self.elapsed() / self.budget_s)
+        return max(parts)
+
+    def fraction_done(self) -> float:
+        return max(self.lr_progress(), self.step / self.max_steps if self.max_steps else 0.0)
+
+    def finished(self) -> bool:
+        return ((self.max_steps is not None and self.step >= self.max_steps)
+                or (self.budget_s is not None and self.elapsed() >= self.budget_s)
+                or self.step >= self.cfg.total_steps)
+
+    def checkpoint(self) -> Dict:
+        return {"config": to_dict(self.cfg), "model": {k: v.detach().cpu() for k, v in self.model.state_dict().items()},
+                "ema": None if self.ema is None else {k: v.detach().cpu() for k, v in self.ema.state_dict().items()},
+                "optimizer": self.opt.state_dict(), "step": self.step, "epoch": self.epoch, "cursor": self.cursor,
+                "elapsed_s": self.elapsed(), "best": self.best, "torch_rng": torch.get_rng_state(),
+                "format": "egomdm-train-checkpoint", "version": 1}
+
+
+def start_run(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[float], resume: bool,
+              device: str, max_steps: Optional[int], quiet: bool) -> TrainingRun:
+    """Seeds, builds the model and optimiser (or restores them from ``last.pt``), writes config.json."""
     torch.manual_seed(cfg.seed)
     dev = torch.device(device)
     moved = set_aside_styles(data, cfg.val_styles)
     if moved and not quiet:
         print(f"style-val: {moved} clips of {', '.join(cfg.val_styles)} set aside from training", flush=True)
     os.makedirs(run_dir, exist_ok=True)
-    last_path, best_path = os.path.join(run_dir, "last.pt"), os.path.join(run_dir, "best.pt")
-    log_path = os.path.join(run_dir, "log.jsonl")
-    model = build_model(cfg, data)
-    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
-    step, epoch, cursor, elapsed_before, best = 0, 0, 0, 0.0, float("inf")
-    if resume and os.path.isfile(last_path):
-        ck = load_checkpoint(last_path)
-        model.load_state_dict(ck["model"])
-        opt.load_state_dict(ck["optimizer"])
-        step, epoch, cursor = ck["step"], ck["epoch"], ck["cursor"]
-        elapsed_before, best = ck["elapsed_s"], ck.get("best", float("inf"))
+    run = TrainingRun(cfg, data, run_dir, dev, minutes, max_steps)
+    ck = load_checkpoint(run.last_path) if resume and os.path.isfile(run.last_path) else None
+    if ck is not None:
+        run.model.load_state_dict(ck["model"])
+        run.opt.load_state_dict(ck["optimizer"])
+        run.step, run.epoch, run.cursor = ck["step"], ck["epoch"], ck["cursor"]
+        run.elapsed_before, run.best = ck["elapsed_s"], ck.get("best", float("inf"))
         torch.set_rng_state(ck["torch_rng"])
         if not quiet:
-            print(f"resumed {last_path}: step {step}, epoch {epoch}, {elapsed_before / 60:.1f} min done", flush=True)
-    model.to(dev)
-    ema = None
+            print(f"resumed {run.last_path}: step {run.step}, epoch {run.epoch}, {run.elapsed_before / 60:.1f} min done",
+                  flush=True)
+    run.model.to(dev)
     if cfg.ema > 0:
-        ema = copy.deepcopy(model)
-        if resume and os.path.isfile(last_path) and ck.get("ema") is not None:
-            ema.load_state_dict(ck["ema"])
-        ema.to(dev)
-    for s in opt.state.values():
+        run.ema = copy.deepcopy(run.model)
+        if ck is not None and ck.get("ema") is not None:
+            run.ema.load_state_dict(ck["ema"])
+        run.ema.to(dev)
+    for s in run.opt.state.values():
         for k, v in s.items():
             if torch.is_tensor(v):
                 s[k] = v.to(dev)
     with atomic_open(os.path.join(run_dir, "config.json"), "w", encoding="utf-8") as f:
         json.dump(to_dict(cfg), f, indent=2)
-    enc_p, den_p = parameter_split(model)
+    enc_p, den_p = parameter_split(run.model)
     if not quiet:
-        print(f"model {cfg.model.mode}: {count_parameters(model):,} parameters (encoder {enc_p:,}, denoiser {den_p:,}); "
+        print(f"model {cfg.model.mode}: {count_parameters(run.model):,} parameters (encoder {enc_p:,}, denoiser {den_p:,}); "
               f"train clips {len(data.clips(SPLIT_TRAIN))}, frames {data.train_rows().size:,}; device {dev}", flush=True)
-    schedule = Schedule(dev)
-    w = block_weights(cfg).to(dev)
-    budget_s = None if minutes is None else elapsed_before + minutes * 60.0
-    start = time.time()
-    last_ckpt = last_eval = start
-    progress = Progress()
-    wins = epoch_windows(data, cfg.window, cfg.seed, epoch)
-    frames_done, loss_ema, vel_ema = 0, None, None
-    history: List[Dict] = []
+    return run
 
-    def elapsed() -> float:
-        return elapsed_before + time.time() - start
 
-    def lr_progress() -> float:
-        # The cosine follows the planned length (steps or time budget); --max-steps only stops early, so a
-        # run cut into pieces with --resume follows the same schedule as one uninterrupted run.
-        parts = [step / cfg.total_steps]
-        if budget_s:
-            parts.append(elapsed() / budget_s)
-        return max(parts)
+def next_windows(run: TrainingRun, wins: np.ndarray):
+    """The next batch of training windows (a new shuffle at each epoch's end) and each window's draws: its
+    masking seed, playback speed and whether it is mirrored. Returns (windows of the epoch, batch, seeds,
+    speeds or None, mirrors or None)."""
+    cfg = run.cfg
+    if run.cursor >= len(wins):
+        run.epoch, run.cursor = run.epoch + 1, 0
+        wins = epoch_windows(run.data, cfg.window, cfg.seed, run.epoch)
+    batch = wins[run.cursor: run.cursor + cfg.batch]
+    seeds = [mask_seed_for(cfg, run.epoch, run.cursor + i) for i in range(len(batch))]
+    run.cursor += len(batch)
+    speeds = None
+    if (cfg.speed_min, cfg.speed_max) != (1.0, 1.0):
+        speeds = [timewarp.draw_speed(np.random.default_rng([sd, 0x5BEED]), cfg.speed_min, cfg.speed_max)
+                  for sd in seeds]
+    mirrors = None
+    if cfg.mirror > 0:
+        mirrors = [np.random.default_rng([sd, 0x312303]).random() < cfg.mirror for sd in seeds]
+    return wins, batch, seeds, speeds, mirrors
 
-    def frac() -> float:
-        return max(lr_progress(), step / max_steps if max_steps else 0.0)
 
-    def state() -> Dict:
-        return {"config": to_dict(cfg), "model": {k: v.detach().cpu() for k, v in model.state_dict().items()},
-                "ema": None if ema is None else {k: v.detach().cpu() for k, v in ema.state_dict().items()},
-                "optimizer": opt.state_dict(), "step": step, "epoch": epoch, "cursor": cursor,
-                "elapsed_s": elapsed(), "best": best, "torch_rng": torch.get_rng_state(),
-                "format": "egomdm-train-checkpoint", "version": 1}
+def batch_loss(run: TrainingRun, schedule: Schedule, weights: torch.Tensor, batch: np.ndarray, seeds: List[int],
+               speeds, mirrors):
+    """Forward pass of one batch: the encoder (its state warmed up on the burn-in frames), the denoiser (or the
+    regression head) and the losses. Returns (loss, velocity term, valid-frame mask)."""
+    cfg, model, dev = run.cfg, run.model, run.device
+    cond_w, x_w, valid, cond_b, has_burn = gather_batch(run.data, batch, cfg.window, cfg.burn_in, seeds, speeds,
+                                                        mirrors)
+    cond_w, x_w = torch.from_numpy(cond_w).to(dev), torch.from_numpy(x_w).to(dev)
+    valid, has_burn = torch.from_numpy(valid).to(dev), torch.from_numpy(has_burn).to(dev)
+    h0 = None
+    if cfg.burn_in > 0 and bool(has_burn.any()):
+        with torch.no_grad():
+            _, hb = model.encode_sequence(torch.from_numpy(cond_b).to(dev))
+            h0 = hb * has_burn[:, None]
+    noise = None
+    if cfg.cond_noise > 0:
+        noise = torch.randn_like(cond_w) * cfg.cond_noise
+        noise[..., MASK.start:] = 0.0   # mask flags and body are exact
+    ctx, _ = model.encode_sequence(cond_w, h0, noise)
+    x0n = model.normalise_x(x_w)
+    if cfg.model.mode == "regression":
+        pred = model.regress(ctx)
+    else:
+        x_t, t = denoiser_inputs(model, schedule, x0n, ctx, cfg)
+        pred = model.denoise(x_t, t.to(torch.float32).unsqueeze(-1), ctx)
+    loss, _, vel = weighted_loss(pred, x0n, valid, weights, cfg.loss.velocity, cfg.loss.jerk)
+    if cfg.loss.geometry > 0:
+        body = run.data.bodies(batch[:, 0])
+        if mirrors is not None:
+            body = np.where(np.asarray(mirrors)[:, None, None], mirror.mirror_offsets(body), body)
+        body = torch.from_numpy(np.ascontiguousarray(body, dtype=np.float32)).to(dev)
+        geo, _, _ = geometry_loss(model.denormalise_x(pred), x_w, body, valid, cfg.loss.velocity,
+                                  cfg.loss.geometry_legs, cfg.loss.jerk)
+        loss = loss + cfg.loss.geometry * geo
+    return loss, vel, valid
 
-    def run_eval() -> Dict:
-        nonlocal best
-        t0 = time.time()
-        judged = model if ema is None else ema  # what best.pt and the export will hold
-        rec = {"step": step, "epoch": epoch, "elapsed_min": round(elapsed() / 60, 2),
-               "loss": loss_ema, "loss_vel": vel_ema,
-               "val_cm": evaluate_proxy(judged, data, SPLIT_VAL, cfg, False, dev),
-               "heldout_cm": evaluate_proxy(judged, data, SPLIT_HELDOUT, cfg, False, dev),
-               "heldout_masked_cm": evaluate_proxy(judged, data, SPLIT_HELDOUT, cfg, True, dev)}
-        if cfg.val_styles:
-            rec["style_val_cm"] = evaluate_proxy(judged, data, SPLIT_STYLE_VAL, cfg, False, dev)
-        model.train()
-        # best.pt: an unseen training style when the config sets one aside, else the random-val split
-        score = next((rec[k] for k in ("style_val_cm", "val_cm", "heldout_cm") if rec.get(k) is not None), None)
-        if score is not None and score < best:
-            best = score
-            save_checkpoint(best_path, state())
-            rec["best"] = True
-        rec["eval_s"] = round(time.time() - t0, 1)
-        with open(log_path, "a", encoding="utf-8") as f:
-            f.write(json.dumps(rec) + "\n")
-        history.append(rec)
-        if not quiet:
-            progress.close()
-            print("eval " + " ".join(f"{k}={v:.3f}" if isinstance(v, float) else f"{k}={v}" for k, v in rec.items()),
-                  flush=True)
-        return rec
 
-    model.train()
-    while True:
-        if max_steps is not None and step >= max_steps:
-            break
-        if budget_s is not None and elapsed() >= budget_s:
-            break
-        if step >= cfg.total_steps:
-            break
-        if cursor >= len(wins):
-            epoch, cursor = epoch + 1, 0
-            wins = epoch_windows(data, cfg.window, cfg.seed, epoch)
-        batch = wins[cursor: cursor + cfg.batch]
-        seeds = [mask_seed_for(cfg, epoch, cursor + i) for i in range(len(batch))]
-        cursor += len(batch)
-        speeds = None
-        if (cfg.speed_min, cfg.speed_max) != (1.0, 1.0):
-            speeds = [timewarp.draw_speed(np.random.default_rng([sd, 0x5BEED]), cfg.speed_min, cfg.speed_max)
-                      for sd in seeds]
-        mirrors = None
-        if cfg.mirror > 0:
-            mirrors = [np.random.default_rng([sd, 0x312303]).random() < cfg.mirror for sd in seeds]
-        cond_w, x_w, valid, cond_b, has_burn = gather_batch(data, batch, cfg.window, cfg.burn_in, seeds, speeds,
-                                                            mirrors)
-        cond_w, x_w = torch.from_numpy(cond_w).to(dev), torch.from_numpy(x_w).to(dev)
-        valid, has_burn = torch.from_numpy(valid).to(dev), torch.from_numpy(has_burn).to(dev)
-        h0 = None
-        if cfg.burn_in > 0 and bool(has_burn.any()):
-            with torch.no_grad():
-                _, hb = model.encode_sequence(torch.from_numpy(cond_b).to(dev))
-                h0 = hb * has_burn[:, None]
-        noise = None
-        if cfg.cond_noise > 0:
-            noise = torch.randn_like(cond_w) * cfg.cond_noise
-            noise[..., MASK.start:] = 0.0   # mask flags and body are exact
-        ctx, _ = model.encode_sequence(cond_w, h0, noise)
-        x0n = model.normalise_x(x_w)
-        if cfg.model.mode == "regression":
-            pred = model.regress(ctx)
-        else:
-            x_t, t = denoiser_inputs(model, schedule, x0n, ctx, cfg)
-            pred = model.denoise(x_t, t.to(torch.float32).unsqueeze(-1), ctx)
-        loss, main, vel = weighted_loss(pred, x0n, valid, w, cfg.loss.velocity, cfg.loss.jerk)
-        if cfg.loss.geometry > 0:
-            body = data.bodies(batch[:, 0])
-            if mirrors is not None:
-                body = np.where(np.asarray(mirrors)[:, None, None], mirror.mirror_offsets(body), body)
-            body = torch.from_numpy(np.ascontiguousarray(body, dtype=np.float32)).to(dev)
-            geo, _, _ = geometry_loss(model.denormalise_x(pred), x_w, body, valid, cfg.loss.velocity,
-                                      cfg.loss.geometry_legs, cfg.loss.jerk)
-            loss = loss + cfg.loss.geometry * geo
-        lr = lr_at(cfg, step, lr_progress())
-        for g in opt.param_groups:
-            g["lr"] = lr
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        if cfg.grad_clip > 0:
-            torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
-        opt.step()
-        if ema is not None:
-            ema_update(ema, model, ema_decay(cfg, step))
-        step += 1
-        frames_done += int(valid.sum().item())
-        lv = float(loss.item())
-        if not math.isfinite(lv):
-            raise FloatingPointError(f"loss became {lv} at step {step}; lower lr or check the data")
-        loss_ema = lv if loss_ema is None else 0.98 * loss_ema + 0.02 * lv
-        vel_ema = float(vel.item()) if vel_ema is None else 0.98 * vel_ema + 0.02 * float(vel.item())
-        now = time.time()
-        fps = frames_done / max(now - start, 1e-6)
-        f = frac()
-        eta = (now - start) * (1 - f) / max(f, 1e-9)
-        if not quiet:
-            progress.update(f, f"step {step} ep {epoch} loss {loss_ema:.4f} lr {lr:.2e} {fps:,.0f} frames/s "
-                               f"elapsed {_fmt_s(elapsed())} ETA {_fmt_s(eta)}")
-        if now - last_ckpt >= cfg.checkpoint_minutes * 60:
-            save_checkpoint(last_path, state())
-            last_ckpt = now
-        if now - last_eval >= cfg.eval_minutes * 60:
-            run_eval()
-            last_eval = time.time()
+def optimiser_step(run: TrainingRun, loss: torch.Tensor) -> float:
+    """One AdamW step at the schedule's learning rate (returned), then the weight average follows."""
+    cfg = run.cfg
+    lr = lr_at(cfg, run.step, run.lr_progress())
+    for g in run.opt.param_groups:
+        g["lr"] = lr
+    run.opt.zero_grad(set_to_none=True)
+    loss.backward()
+    if cfg.grad_clip > 0:
+        torch.nn.utils.clip_grad_norm_(run.model.parameters(), cfg.grad_clip)
+    run.opt.step()
+    if run.ema is not None:
+        ema_update(run.ema, run.model, ema_decay(cfg, run.step))
+    return lr
+
+
+def count_step(run: TrainingRun, loss: torch.Tensor, vel: torch.Tensor, valid: torch.Tensor) -> None:
+    """Advances the step and the running loss figures; a non-finite loss stops the run."""
+    run.step += 1
+    run.frames_done += int(valid.sum().item())
+    lv = float(loss.item())
+    if not math.isfinite(lv):
+        raise FloatingPointError(f"loss became {lv} at step {run.step}; lower lr or check the data")
+    run.loss_ema = lv if run.loss_ema is None else 0.98 * run.loss_ema + 0.02 * lv
+    run.vel_ema = float(vel.item()) if run.vel_ema is None else 0.98 * run.vel_ema + 0.02 * float(vel.item())
+
+
+def evaluate_and_log(run: TrainingRun, progress: Progress, quiet: bool) -> Dict:
+    """The proxy errors of the averaged model (what best.pt and the export hold) on the validation splits;
+    saves best.pt when the selection split improved, appends the record to log.jsonl."""
+    cfg, data, dev = run.cfg, run.data, run.device
+    t0 = time.time()
+    judged = run.model if run.ema is None else run.ema
+    rec = {"step": run.step, "epoch": run.epoch, "elapsed_min": round(run.elapsed() / 60, 2),
+           "loss": run.loss_ema, "loss_vel": run.vel_ema,
+           "val_cm": evaluate_proxy(judged, data, SPLIT_VAL, cfg, False, dev),
+           "heldout_cm": evaluate_proxy(judged, data, SPLIT_HELDOUT, cfg, False, dev),
+           "heldout_masked_cm": evaluate_proxy(judged, data, SPLIT_HELDOUT, cfg, True, dev)}
+    if cfg.val_styles:
+        rec["style_val_cm"] = evaluate_proxy(judged, data, SPLIT_STYLE_VAL, cfg, False, dev)
+    run.model.train()
+    # best.pt: an unseen training style when the config sets one aside, else the random-val split
+    score = next((rec[k] for k in ("style_val_cm", "val_cm", "heldout_cm") if rec.get(k) is not None), None)
+    if score is not None and score < run.best:
+        run.best = score
+        save_checkpoint(run.best_path, run.checkpoint())
+        rec["best"] = True
+    rec["eval_s"] = round(time.time() - t0, 1)
+    with open(run.log_path, "a", encoding="utf-8") as f:  # append-only: a cut run loses at most this line
+        f.write(json.dumps(rec) + "\n")
+    run.history.append(rec)
     if not quiet:
         progress.close()
-    final = run_eval() if step > 0 else None
-    save_checkpoint(last_path, state())
-    if not os.path.isfile(best_path):
-        save_checkpoint(best_path, state())
-    summary = {"run_dir": run_dir, "steps": step, "epochs": epoch, "elapsed_min": elapsed() / 60,
-               "frames_per_s": frames_done / max(time.time() - start, 1e-6), "loss": loss_ema,
-               "final_eval": final, "best_val_cm": best, "history": history}
+        print("eval " + " ".join(f"{k}={v:.3f}" if isinstance(v, float) else f"{k}={v}" for k, v in rec.items()),
+              flush=True)
+    return rec
+
+
+def finish_run(run: TrainingRun, progress: Progress, quiet: bool) -> Dict:
+    """The final evaluation and checkpoints (best.pt is the last state when no evaluation ran); the summary."""
     if not quiet:
-        print(f"done: {step} steps, {summary['elapsed_min']:.1f} min, {summary['frames_per_s']:,.0f} frames/s; "
-              f"best proxy {best:.2f} cm; checkpoints in {run_dir}", flush=True)
+        progress.close()
+    final = evaluate_and_log(run, progress, quiet) if run.step > 0 else None
+    save_checkpoint(run.last_path, run.checkpoint())
+    if not os.path.isfile(run.best_path):
+        save_checkpoint(run.best_path, run.checkpoint())
+    summary = {"run_dir": run.run_dir, "steps": run.step, "epochs": run.epoch, "elapsed_min": run.elapsed() / 60,
+               "frames_per_s": run.frames_done / max(time.time() - run.start, 1e-6), "loss": run.loss_ema,
+               "final_eval": final, "best_val_cm": run.best, "history": run.history}
+    if not quiet:
+        print(f"done: {run.step} steps, {summary['elapsed_min']:.1f} min, {summary['frames_per_s']:,.0f} frames/s; "
+              f"best proxy {run.best:.2f} cm; checkpoints in {run.run_dir}", flush=True)
     return summary
+
+
+def train(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[float] = None, resume: bool = False,
+          device: str = "cpu", max_steps: Optional[int] = None, quiet: bool = False) -> Dict:
+    """Trains until the time budget, ``max_steps`` or ``cfg.total_steps``; returns a summary dict."""
+    run = start_run(cfg, data, run_dir, minutes, resume, device, max_steps, quiet)
+    schedule = Schedule(run.device)
+    weights = block_weights(cfg).to(run.device)
+    run.start = time.time()
+    last_ckpt = last_eval = run.start
+    progress = Progress()
+    wins = epoch_windows(data, cfg.window, cfg.seed, run.epoch)
+    run.model.train()
+    while not run.finished():
+        wins, batch, seeds, speeds, mirrors = next_windows(run, wins)
+        loss, vel, valid = batch_loss(run, schedule, weights, batch, seeds, speeds, mirrors)
+        lr = optimiser_step(run, loss)
+        count_step(run, loss, vel, valid)
+        now = time.time()
+        if not quiet:
+            fps = run.frames_done / max(now - run.start, 1e-6)
+            f = run.fraction_done()
+            eta = (now - run.start) * (1 - f) / max(f, 1e-9)
+            progress.update(f, f"step {run.step} ep {run.epoch} loss {run.loss_ema:.4f} lr {lr:.2e} {fps:,.0f} frames/s "
+                               f"elapsed {_fmt_s(run.elapsed())} ETA {_fmt_s(eta)}")
+        if now - last_ckpt >= cfg.checkpoint_minutes * 60:
+            save_checkpoint(run.last_path, run.checkpoint())
+            last_ckpt = now
+        if now - last_eval >= cfg.eval_minutes * 60:
+            evaluate_and_log(run, progress, quiet)
+            last_eval = time.time()
+    return finish_run(run, progress, quiet)
 
 
 def main(argv: Optional[List[str]] = None) -> None:

@@ -208,3 +208,30 @@ def test_diffusion_only_options_leave_a_regression_run_bit_identical(tmp_path):
         b = load_checkpoint(str(tmp_path / name / "last.pt"))
         for k in a["model"]:
             assert torch.equal(a["model"][k], b["model"][k]), (name, k)
+
+
+# Weights of two tiny 7-step runs with every training option on, recorded before train() was split into its
+# steps (sum, sum of |w|, sum of w^2 over the weights, normalisation buffers aside): a refactoring that keeps
+# the run bit-identical keeps them; one that reorders a random draw or an update changes them by percents.
+TINY_RUNS = {
+    "all": (dict(ema=0.9, mirror=0.5, speed_min=0.8, speed_max=1.25, cond_noise=0.01, own_estimate=0.5,
+                 sampler_t=0.5, weight_decay=0.01, loss={"geometry": 1.0, "jerk": 0.5}),
+            {"model": (63.65475352065914, 1466.3418363127748, 237.33771018267424),
+             "ema": (63.614320568221956, 1466.9369973781522, 237.5236006903876)}),
+    "regression": (dict(model={"mode": "regression"}, ema=0.5, loss={"geometry": 1.0}),
+                   {"model": (62.97593307678471, 1472.9625738306058, 238.6918355501056),
+                    "ema": (63.02739509595085, 1472.6387304890177, 238.6895578684607)}),
+}
+
+
+@pytest.mark.parametrize("name", sorted(TINY_RUNS))
+def test_a_tiny_run_keeps_the_weights_it_had_before_the_trainer_was_split(tmp_path, name):
+    over, want = TINY_RUNS[name]
+    data = synthetic_data(clips=10, seed=4, min_len=40, max_len=90)
+    train(_cfg(**over), data, str(tmp_path), max_steps=7, quiet=True)
+    ck = load_checkpoint(str(tmp_path / "last.pt"))
+    for part, (s, a, q) in want.items():
+        w = np.concatenate([v.double().numpy().ravel() for k, v in ck[part].items()
+                            if k not in ("cond_mean", "cond_std", "x_mean", "x_std")])
+        # 1e-5: other CPUs (torch and numpy SIMD code paths) differ by 1e-7; a changed order of draws by 1e-3 and more
+        np.testing.assert_allclose([w.sum(), np.abs(w).sum(), (w * w).sum()], [s, a, q], rtol=1e-5, err_msg=part)
