@@ -6,7 +6,9 @@ controllers would have reported, with the true body as ground truth.
     python3 -m egomdm_train.make_sessions --bvh FILE.bvh [FILE.bvh ...] [--skeleton auto|bandai|cmu] --out DIR
 
 The cache path reuses the devices the dataset synthesised (so sessions match what the model was evaluated
-on); the BVH path runs the same retargeting and device synthesis (retarget.py, devices.py) on the file.
+on); the BVH path runs the same retargeting and device synthesis (retarget.py, devices.py) on the file alone
+(the skeleton map carries its reference pose). A malformed BVH, a skeleton that does not fit or an output that
+is an input stops the command with one line and exit status 2 before anything is written.
 Every device is tracked throughout: masking is the evaluator's choice, not the recording's.
 """
 from __future__ import annotations
@@ -156,7 +158,10 @@ def sessions_from_bvh(paths: Sequence[str], skeleton: str = "auto", max_seconds:
         skel = maps[name]
         if skel.skip_frames and clip.num_frames > skel.skip_frames + 1:
             clip.motion = clip.motion[skel.skip_frames:]
-        motion = retarget.retarget(clip, skel, None, skel.source_fps(clip, path))
+        try:
+            motion = retarget.retarget(clip, skel, None, skel.source_fps(clip, path))
+        except KeyError as e:  # a joint the map names is not in this file
+            raise ValueError(f"{path}: not a {name} skeleton: {e.args[0]} (pass the right --skeleton)") from None
         n = _frames_for(motion.num_frames, max_seconds)
         motion = retarget.Motion(motion.offsets, motion.local_rot[:n], motion.root[:n], motion.fps)
         joints, glob_rot = motion.fk()

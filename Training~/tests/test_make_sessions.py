@@ -82,3 +82,11 @@ def test_an_output_that_is_an_input_is_refused_and_the_input_kept(tmp_path, no_d
     rc, out, err = _run(capsys, "--bvh", str(src), "--skeleton", "bandai", "--out", str(tmp_path))
     assert rc == 2 and "also an input" in err and str(src) in err
     assert src.read_text() == text
+
+
+def test_a_bvh_of_another_skeleton_is_one_line(tmp_path, no_dataset, capsys):
+    p = tmp_path / "bandai.bvh"
+    p.write_text(bandai_like_bvh(5))
+    rc, out, err = _run(capsys, "--bvh", str(p), "--skeleton", "cmu", "--out", str(tmp_path / "out"))
+    assert rc == 2 and err.startswith(f"error: {p}: not a cmu skeleton") and err.count("\n") == 1, err
+    assert not (tmp_path / "out").exists()
