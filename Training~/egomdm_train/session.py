@@ -455,28 +455,33 @@ def _apply_zero_table(table: np.ndarray, v: np.ndarray) -> np.ndarray:
     return (table[0][v & 0xFF] ^ table[1][(v >> 8) & 0xFF] ^ table[2][(v >> 16) & 0xFF] ^ table[3][v >> 24])
 
 
+def _zeros_appended(crcs: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """Z_n applied to each CRC: the CRC of the same bytes followed by n zero bytes, less that of the zeros."""
+    out = crcs.copy()
+    for k, table in enumerate(_zero_operator_tables()):
+        sel = ((n >> k) & 1) != 0
+        if sel.any():
+            out[sel] = _apply_zero_table(table, out[sel])
+    return out
+
+
 def crc32_of_ranges(data: bytes, starts: np.ndarray, ends: np.ndarray) -> Tuple[np.ndarray, int]:
     """CRC-32 of ``data[starts[i]:ends[i]]`` for every i, in time linear in len(data) + len(starts) however the
-    ranges overlap; also returns the bytes fed to zlib (at most len(data))."""
+    ranges overlap; also returns the bytes fed to zlib (at most len(data), each once)."""
     starts, ends = np.asarray(starts, dtype=np.int64), np.asarray(ends, dtype=np.int64)
     if len(starts) == 0:
         return np.zeros(0, dtype=np.uint32), 0
     points = np.unique(np.concatenate([starts, ends]))
-    prefix = np.empty(len(points), dtype=np.uint32)
-    view, c, prev = memoryview(data), 0, 0
-    for i, p in enumerate(points.tolist()):
-        c = zlib.crc32(view[prev:p], c)
-        prefix[i] = c
+    view, crc, values = memoryview(data), zlib.crc32, []
+    append, c, prev = values.append, 0, 0
+    for p in points.tolist():  # F at every range end, in one pass over the file
+        c = crc(view[prev:p], c)
+        append(c)
         prev = p
+    prefix = np.array(values, dtype=np.uint32)
     fa = prefix[np.searchsorted(points, starts)]
     fb = prefix[np.searchsorted(points, ends)]
-    n = ends - starts
-    shifted = fa.copy()
-    for k, table in enumerate(_zero_operator_tables()):
-        sel = ((n >> k) & 1) != 0
-        if sel.any():
-            shifted[sel] = _apply_zero_table(table, shifted[sel])
-    return fb ^ shifted, prev
+    return fb ^ _zeros_appended(fa, ends - starts), prev
 
 
 class _ChunkScanner:

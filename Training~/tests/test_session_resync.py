@@ -130,6 +130,16 @@ def hostile_file(n):
     return head + b"".join(_header(length=total - len(head) - 20 * k - 20) + b"\0\0\0\0" for k in range(n))
 
 
+def test_crcs_of_many_short_ranges_match_zlib():
+    rng = np.random.default_rng(9)
+    data = rng.integers(0, 256, 60_000, dtype=np.uint8).tobytes()
+    starts = rng.integers(0, len(data), 5000)
+    ends = np.minimum(starts + rng.integers(0, 3000, 5000), len(data))
+    crcs, scanned = S.crc32_of_ranges(data, starts, ends)
+    assert [int(c) for c in crcs] == [zlib.crc32(data[a:b]) for a, b in zip(starts, ends)]
+    assert scanned <= len(data)
+
+
 @pytest.mark.parametrize("size", [64 * 1024, 256 * 1024])
 def test_resynchronisation_work_is_linear_in_the_file_size(size):
     """A file full of chunk headers with wrong CRCs, each claiming the rest of the file: the bytes fed to CRC
