@@ -2,7 +2,9 @@
 
 Handles any rotation channel order per joint, position channels on any joint (Bandai puts them on every
 joint; they then replace the OFFSET), and End Sites (kept as extra leaf nodes, named ``<parent>_end``).
-Conversion to Unity's axes and to our body happens in ``retarget.py``.
+Conversion to Unity's axes and to our body happens in ``retarget.py``. A malformed file raises
+``BvhFormatError`` naming the file and line (``parse_bvh_text`` lists what is refused); the command-line tools
+print it as one line.
 """
 from __future__ import annotations
 
