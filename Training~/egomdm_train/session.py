@@ -160,6 +160,7 @@ class ReadResult:
     chunks: List[ChunkInfo]
     minor_version: int
     skipped_unknown_chunks: int
+    crc_bytes: int = 0  # bytes the reader fed to CRC-32: the work of reading, linear in the file's size
 
     @property
     def is_clean(self) -> bool:
@@ -320,10 +321,11 @@ def to_bytes(session: Session, samples_per_chunk: int = DEFAULT_SAMPLES_PER_CHUN
 
 
 def write_session(path: str, session: Session, samples_per_chunk: int = DEFAULT_SAMPLES_PER_CHUNK,
-                  frames_per_chunk: int = DEFAULT_FRAMES_PER_CHUNK) -> None:
-    data = to_bytes(session, samples_per_chunk, frames_per_chunk)
-    with open(path, "wb") as f:
-        f.write(data)
+                  frames_per_chunk: int = DEFAULT_FRAMES_PER_CHUNK, inputs=()) -> None:
+    """Writes the whole file beside ``path`` and renames it over ``path``, fsync-ed (a recording): a writer
+    stopped midway leaves the previous file whole. An output that is one of ``inputs`` is refused."""
+    from .atomic import write_bytes_atomic
+    write_bytes_atomic(path, to_bytes(session, samples_per_chunk, frames_per_chunk), fsync=True, inputs=inputs)
 
 
 # ---------------------------------------------------------------------------------------------------- reading
@@ -394,8 +396,9 @@ def _type_name(t: bytes) -> str:
     return "".join(chr(b) if 0x20 <= b < 0x7F else "?" for b in t)
 
 
-def _try_chunk(data: bytes, pos: int):
-    """(ok, type, sequence, length, failure kind, why) for the chunk at ``pos``, checks in the C# order."""
+def _try_chunk(data: bytes, pos: int, crc_of=None):
+    """(ok, type, sequence, length, failure kind, why) for the chunk at ``pos``, checks in the C# order.
+    ``crc_of(pos, length)`` gives the CRC of the chunk's type, header and payload (default: computed here)."""
     available = len(data) - pos
     if data[pos:pos + min(4, available)] != CHUNK_SYNC[:min(4, available)]:
         return False, b"", 0, 0, "BadSync", 'no chunk sync marker "CHNK" where a chunk should start'
@@ -409,23 +412,117 @@ def _try_chunk(data: bytes, pos: int):
         return (False, type_, sequence, length, "TruncatedChunk",
                 f"file ends inside chunk {_type_name(type_)} #{sequence} ({available} of {CHUNK_OVERHEAD + length} bytes present)")
     stored = struct.unpack_from("<I", data, pos + CHUNK_HEADER_SIZE + length)[0]
-    actual = crc32(data[pos + 4:pos + CHUNK_HEADER_SIZE + length])
+    actual = crc_of(pos, length) if crc_of is not None else crc32(data[pos + 4:pos + CHUNK_HEADER_SIZE + length])
     if stored != actual:
         return (False, type_, sequence, length, "CrcMismatch",
                 f"CRC mismatch in chunk {_type_name(type_)} #{sequence} (stored 0x{stored:08X}, computed 0x{actual:08X})")
     return True, type_, sequence, length, None, None
 
 
-def _find_next_chunk(data: bytes, start: int) -> int:
-    at = start
-    while at + CHUNK_OVERHEAD <= len(data):
-        hit = data.find(CHUNK_SYNC, at)
-        if hit < 0:
-            return -1
-        if _try_chunk(data, hit)[0]:
-            return hit
-        at = hit + 1
-    return -1
+# ---- resynchronisation in linear time
+#
+# After a damaged chunk the reader resumes at the first later "CHNK" that starts an intact chunk. Checking each
+# candidate by computing its CRC costs its claimed length, so a file full of headers that each claim the rest
+# of the file would take time in the square of its size. Instead every candidate's CRC comes from prefix CRCs:
+# with F(k) the CRC-32 of the file's first k bytes, the CRC of bytes [a, b) is F(b) xor Z_(b-a)(F(a)), where
+# Z_n (appending n zero bytes to the CRC register, as zlib's crc32_combine) is linear over GF(2). One pass
+# computes F at every candidate's two ends, and Z_n is applied to all candidates at once, one power of two of
+# n at a time, each power as four 256-entry tables. The findings are the same as checking each candidate.
+
+_ZERO_POWERS = 25  # 2^25 bytes > the largest chunk a CRC covers (12 + MAX_PAYLOAD_LENGTH)
+_zero_tables: List[np.ndarray] = []
+
+
+def _zero_operator_tables() -> List[np.ndarray]:
+    """[k] -> (4, 256) uint32: Z_(2^k) applied to byte q of a CRC value is table[k][q][byte]."""
+    if _zero_tables:
+        return _zero_tables
+    bits = np.arange(32, dtype=np.uint64)
+    one_zero = zlib.crc32(b"\0", 0)
+    columns = np.array([zlib.crc32(b"\0", 1 << int(i)) ^ one_zero for i in bits], dtype=np.uint32)  # Z_1 e_i
+    byte = np.arange(256, dtype=np.uint32)
+    for _ in range(_ZERO_POWERS):
+        table = np.zeros((4, 256), dtype=np.uint32)
+        for q in range(4):
+            for bit in range(8):
+                table[q] ^= np.where((byte >> bit) & 1 != 0, columns[8 * q + bit], np.uint32(0))
+        _zero_tables.append(table)
+        columns = _apply_zero_table(table, columns)  # Z_(2^(k+1)) e_i = Z_(2^k) Z_(2^k) e_i
+    return _zero_tables
+
+
+def _apply_zero_table(table: np.ndarray, v: np.ndarray) -> np.ndarray:
+    return (table[0][v & 0xFF] ^ table[1][(v >> 8) & 0xFF] ^ table[2][(v >> 16) & 0xFF] ^ table[3][v >> 24])
+
+
+def _zeros_appended(crcs: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """Z_n applied to each CRC: the CRC of the same bytes followed by n zero bytes, less that of the zeros."""
+    out = crcs.copy()
+    for k, table in enumerate(_zero_operator_tables()):
+        sel = ((n >> k) & 1) != 0
+        if sel.any():
+            out[sel] = _apply_zero_table(table, out[sel])
+    return out
+
+
+def crc32_of_ranges(data: bytes, starts: np.ndarray, ends: np.ndarray) -> Tuple[np.ndarray, int]:
+    """CRC-32 of ``data[starts[i]:ends[i]]`` for every i, in time linear in len(data) + len(starts) however the
+    ranges overlap; also returns the bytes fed to zlib (at most len(data), each once)."""
+    starts, ends = np.asarray(starts, dtype=np.int64), np.asarray(ends, dtype=np.int64)
+    if len(starts) == 0:
+        return np.zeros(0, dtype=np.uint32), 0
+    points = np.unique(np.concatenate([starts, ends]))
+    view, crc, values = memoryview(data), zlib.crc32, []
+    append, c, prev = values.append, 0, 0
+    for p in points.tolist():  # F at every range end, in one pass over the file
+        c = crc(view[prev:p], c)
+        append(c)
+        prev = p
+    prefix = np.array(values, dtype=np.uint32)
+    fa = prefix[np.searchsorted(points, starts)]
+    fb = prefix[np.searchsorted(points, ends)]
+    return fb ^ _zeros_appended(fa, ends - starts), prev
+
+
+class _ChunkScanner:
+    """Every "CHNK" in the file with its chunk's CRC (where its claimed length fits in the file), computed once in
+    linear time: which candidates start an intact chunk, and the CRC any later check of one of them needs."""
+
+    def __init__(self, data: bytes):
+        self.data = data
+        raw = np.frombuffer(data, dtype=np.uint8)
+        if len(raw) >= 4:
+            s0, s1, s2, s3 = CHUNK_SYNC
+            hits = np.flatnonzero((raw[:-3] == s0) & (raw[1:-2] == s1) & (raw[2:-1] == s2) & (raw[3:] == s3))
+        else:
+            hits = np.zeros(0, dtype=np.int64)
+        self.hits = hits.astype(np.int64)
+        self.crc = np.zeros(len(hits), dtype=np.uint32)
+        self.valid = np.zeros(len(hits), dtype=bool)
+        whole_header = self.hits + CHUNK_HEADER_SIZE <= len(data)
+        idx = np.flatnonzero(whole_header)
+        h = self.hits[idx]
+        length = np.zeros(len(h), dtype=np.int64)
+        for b in range(4):
+            length |= raw[h + 12 + b].astype(np.int64) << (8 * b)
+        fits = (length <= MAX_PAYLOAD_LENGTH) & (h + CHUNK_OVERHEAD + length <= len(data))
+        idx, h, length = idx[fits], h[fits], length[fits]
+        end = h + CHUNK_HEADER_SIZE + length
+        crc, self.bytes_scanned = crc32_of_ranges(data, h + 4, end)
+        stored = np.zeros(len(h), dtype=np.uint32)
+        for b in range(4):
+            stored |= raw[end + b].astype(np.uint32) << np.uint32(8 * b)
+        self.crc[idx] = crc
+        self.valid[idx] = crc == stored
+        self.intact = self.hits[self.valid]
+
+    def crc_of(self, pos: int, length: int) -> int:
+        return int(self.crc[np.searchsorted(self.hits, pos)])
+
+    def next_intact(self, start: int) -> int:
+        """The first intact chunk at or after ``start``, or -1."""
+        i = int(np.searchsorted(self.intact, start))
+        return int(self.intact[i]) if i < len(self.intact) else -1
 
 
 class _State:
@@ -441,6 +538,7 @@ class _State:
         self.end_counts = (0, 0)
         self.end_offset = self.end_sequence = 0
         self.skipped_unknown = 0
+        self.crc_bytes = 0
 
     def add(self, kind, offset, length, sequence, message):
         self.damage.append(Damage(kind, int(offset), int(length), int(sequence), message))
@@ -564,11 +662,14 @@ def read_bytes(data: bytes) -> ReadResult:
             minor = minor_read
 
     pos, expected, after_loss = HEADER_SIZE, 0, False
+    scanner: Optional[_ChunkScanner] = None
     while pos < len(data):
         if st.saw_end:
             st.add("TrailingData", pos, len(data) - pos, -1, f"{len(data) - pos} bytes after the END chunk ignored")
             break
-        ok, type_, sequence, length, failure, why = _try_chunk(data, pos)
+        ok, type_, sequence, length, failure, why = _try_chunk(data, pos, scanner.crc_of if scanner else None)
+        if scanner is None and (ok or failure == "CrcMismatch"):
+            st.crc_bytes += CHUNK_HEADER_SIZE - 4 + length
         if ok:
             if not (sequence == expected or (after_loss and sequence == expected + 1)):
                 tail = f": chunks {expected}..{sequence - 1} lost" if sequence > expected else ": out of order"
@@ -578,7 +679,10 @@ def read_bytes(data: bytes) -> ReadResult:
             st.chunks.append(ChunkInfo(pos, type_, sequence, length, used))
             pos += CHUNK_OVERHEAD + length
             continue
-        nxt = _find_next_chunk(data, pos + 1)
+        if scanner is None:  # the first damage: index every candidate once
+            scanner = _ChunkScanner(data)
+            st.crc_bytes += scanner.bytes_scanned
+        nxt = scanner.next_intact(pos + 1)
         lost = (len(data) if nxt < 0 else nxt) - pos
         tail = f"; nothing readable in the last {lost} bytes" if nxt < 0 else f"; skipped {lost} bytes, resumed at byte {nxt}"
         st.add(failure, pos, lost, expected, why + tail)
@@ -600,7 +704,7 @@ def read_bytes(data: bytes) -> ReadResult:
                f"{st.recorded_samples} and {st.recorded_frames} were found")
     samples = np.concatenate(st.samples) if st.samples else np.zeros(0, SAMPLE_DTYPE)
     frames = np.concatenate(st.frames) if st.frames else np.zeros(0, BODY_DTYPE)
-    return ReadResult(Session(st.metadata, samples, frames), st.damage, st.chunks, minor, st.skipped_unknown)
+    return ReadResult(Session(st.metadata, samples, frames), st.damage, st.chunks, minor, st.skipped_unknown, st.crc_bytes)
 
 
 def read_session(path: str) -> ReadResult:
@@ -608,118 +712,16 @@ def read_session(path: str) -> ReadResult:
         return read_bytes(f.read())
 
 
-# ---------------------------------------------------------------------------------------------------- golden files
-
-GOLDEN_SAMPLES_PER_CHUNK, GOLDEN_FRAMES_PER_CHUNK = 4, 2
-PYTHON_GOLDEN_NAME = "python_written.egosession"
-CSHARP_LIVE_NAME = "csharp_live.egosession"
-
-
-def golden_metadata() -> SessionMetadata:
-    """Mirrors Tests/Editor/Core/Session/SessionTestData.cs: dyadic values, exact in float32 on both sides."""
-    m = SessionMetadata.for_head_and_controllers(72.0)
-    m.devices[0] = DeviceInfo("HMD \u00f6", 72.0)
-    m.creation_time_unix = 1700000000.5
-    m.user_height = 1.75
-    m.body_frame_rate = 60.0
-    j = np.arange(NUM_JOINTS)  # integers, so that -0 stays +0.0 as in the C# formulas
-    m.rest_offsets = np.stack([j / 32, -j / 64, 0 * j], axis=1).astype(np.float32)
-    m.model_hash = "sha256:00ff"
-    m.tags = [("subject", "golden"), ("note", "Gr\u00fc\u00dfe \u2713")]
-    return m
-
-
-def golden_sample(i: int) -> np.ndarray:
-    rot = (0.0, 0.0, 0.0, 1.0) if i % 2 == 0 else (0.5, -0.5, 0.5, 0.5)
-    return make_samples(i % 3, i / 64.0, (i / 8, 1 + i / 16, -i / 32), rot, i % 4 != 3)
-
-
-def golden_frame(f: int) -> np.ndarray:
-    j = np.arange(NUM_JOINTS)  # integers, so that -0 stays +0.0 as in the C# formulas
-    joints = np.stack([j / 16, f / 2 + j / 32, -j / 64], axis=1)
-    rot = np.where(((j + f) % 2 == 0)[:, None], [0.0, 0.0, 0.0, 1.0], [0.5, 0.5, -0.5, 0.5])
-    return make_frames(f / 60.0, (f / 4, 0.875, f / 8), joints, rot)
-
-
-def golden_session(sample_count: int = 10, frame_count: int = 3) -> Session:
-    samples = np.concatenate([golden_sample(i) for i in range(sample_count)]) if sample_count else np.zeros(0, SAMPLE_DTYPE)
-    frames = np.concatenate([golden_frame(f) for f in range(frame_count)]) if frame_count else np.zeros(0, BODY_DTYPE)
-    return Session(golden_metadata(), samples, frames)
-
-
-DAMAGE_GOLDEN_NAME = "damage.txt"
-DAMAGE_CASES = 60
-
-
-def damage_cases(data: bytes, count: int = DAMAGE_CASES, seed: int = 11):
-    """Deterministic damaged variants of ``data``: (cut length or -1, [(position, xor mask), ...]).
-
-    Cases cycle through a truncation, one to three bit flips, and an overwritten run of up to 24 bytes.
-    """
-    rng = np.random.default_rng(seed)
-    cases = []
-    for k in range(count):
-        mode = k % 3
-        if mode == 0:
-            cases.append((int(rng.integers(0, len(data))), []))
-        elif mode == 1:
-            bits = rng.integers(0, len(data) * 8, int(rng.integers(1, 4)))
-            cases.append((-1, [(int(b) >> 3, 1 << (int(b) & 7)) for b in bits]))
-        else:
-            n = int(rng.integers(1, 25))
-            at = int(rng.integers(0, len(data) - n))
-            masks = rng.integers(1, 256, n)
-            cases.append((-1, [(at + i, int(m)) for i, m in enumerate(masks)]))
-    return cases
-
-
-def apply_damage(data: bytes, cut: int, xors) -> bytes:
-    b = bytearray(data if cut < 0 else data[:cut])
-    for pos, mask in xors:
-        b[pos] ^= mask
-    return bytes(b)
-
-
-def write_golden(directory: str) -> str:
-    """The Python-written session and the expected findings for damaged copies of it (checked by the C# reader)."""
-    import os
-    from .golden_format import write_golden as write_text
-    os.makedirs(directory, exist_ok=True)
-    path = os.path.join(directory, PYTHON_GOLDEN_NAME)
-    write_session(path, golden_session(), GOLDEN_SAMPLES_PER_CHUNK, GOLDEN_FRAMES_PER_CHUNK)
-    with open(path, "rb") as f:
-        data = f.read()
-    entries = {}
-    for k, (cut, xors) in enumerate(damage_cases(data)):
-        entries[f"case{k}_cut"] = [cut]
-        entries[f"case{k}_xor"] = [v for pair in xors for v in pair] or [-1]
-        try:
-            r = read_bytes(apply_damage(data, cut, xors))
-        except SessionFormatError:
-            entries[f"case{k}_refused"] = [1]
-            continue
-        entries[f"case{k}_damage"] = [v for d in r.damage
-                                      for v in (DAMAGE_KINDS.index(d.kind), d.offset, d.length, d.sequence)] or [-1]
-        entries[f"case{k}_counts"] = [len(r.session.samples), r.session.frame_count, len(r.chunks)]
-    write_text(os.path.join("session", DAMAGE_GOLDEN_NAME), entries, directory=os.path.dirname(directory),
-               header=f"Damaged copies of {PYTHON_GOLDEN_NAME} and what the Python reader finds in them "
-                      "(egomdm_train.session.write_golden).\n"
-                      "cut: file length kept (-1 = all); xor: position, mask pairs (-1 = none); "
-                      "damage: (kind index in SessionDamageKind order, offset, length, sequence) per finding "
-                      "(-1 = none); counts: samples, frames, intact chunks; refused: not a session.")
-    return path
-
-
 if __name__ == "__main__":
     import argparse
     import os
-    ap = argparse.ArgumentParser(description="Inspect a .egosession, or write the Python golden session file.")
+    ap = argparse.ArgumentParser(description="Inspect a .egosession (--write-golden: egomdm_train.golden_session).")
     ap.add_argument("path", nargs="?", help="session file to inspect")
-    ap.add_argument("--write-golden", action="store_true", help="write Tests/Golden/session/" + PYTHON_GOLDEN_NAME)
+    ap.add_argument("--write-golden", action="store_true", help="write Tests/Golden/session/ (as python3 -m egomdm_train.golden_session)")
     a = ap.parse_args()
-    if a.write_golden:
-        from .golden_format import GOLDEN_DIR
-        print(write_golden(os.path.join(GOLDEN_DIR, "session")))
+    if a.write_golden:  # kept for the C# tests' hint; the writer is egomdm_train.golden_session
+        from .golden_session import main as write_golden_main
+        write_golden_main([])
     if a.path:
         r = read_session(a.path)
         m = r.session.metadata
