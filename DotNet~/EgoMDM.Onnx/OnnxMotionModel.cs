@@ -88,7 +88,7 @@ namespace EgoMDM.Onnx
         {
             if (!Directory.Exists(folder))
                 throw new ModelLoadException($"model folder '{folder}' does not exist; pass the folder that holds {ModelManifest.FileName} (the bundled model is Runtime/Models).");
-            ModelManifest m = ModelManifest.Load(folder);
+            ModelManifest m = ModelFolder.ReadManifest(folder);
             string encoderPath = Path.Combine(folder, m.EncoderFile);
             string denoiserPath = Path.Combine(folder, m.DenoiserFile);
             CheckFile(encoderPath, m.EncoderSha256, "encoder");
