@@ -36,6 +36,7 @@ namespace EgoMDM.Cli
                     case "reconstruct": return ReconstructCommand.Run(args);
                     case "eval": return EvalCommand.Run(args);
                     case "bench": return BenchCommand.Run(args);
+                    case "grip": return GripCommand.Run(args);
                     default:
                         Console.Error.Write($"egomdm: unknown command '{args[0]}'.\n\n" + Usage);
                         return ExitCode.Usage;

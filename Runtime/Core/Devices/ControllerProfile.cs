@@ -2,7 +2,7 @@ namespace EgoMDM.Core
 {
     /// <summary>
     /// The controller whose grip pose a device source reports, which selects the grip-to-wrist offset
-    /// (<see cref="GripToWrist.For"/>; signals.md, "Grip to wrist" says where each number comes from).
+    /// (<see cref="GripToWrist.For"/>; controllers.md says where each number comes from).
     /// </summary>
     public enum ControllerProfile
     {

@@ -7,7 +7,7 @@ namespace EgoMDM.Core
     /// controller: the wrist's axes (body-model.md, the wrist's frame) placed at the model's grip point (the
     /// trainer's <c>devices.py</c>: 8 cm along the hand and 3 cm towards the palm from the wrist joint, at 1.70 m).
     /// The fields hold that frame in the grip's frame, per hand; the right hand mirrors the left in x.
-    /// signals.md ("Grip to wrist") gives the derivation and the uncertainty of every number. Blittable; Apply is
+    /// Documentation~/controllers.md gives the derivation and the uncertainty of every number. Blittable; Apply is
     /// allocation-free and never throws.
     /// </summary>
     [Serializable]
