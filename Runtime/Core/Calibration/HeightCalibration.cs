@@ -8,8 +8,8 @@ namespace EgoMDM.Core
     /// that puts the body model's eyes where a standing user's HMD is. The eye-to-height relation is the body
     /// model's own, not anthropometry's: the trainer places the HMD at <see cref="EyeOffset"/> in the head joint's
     /// frame, scaled by height / <see cref="NominalHeight"/> (<c>Training~/egomdm_train/devices.py</c>), so a
-    /// standing body of height H has its HMD at <c>(H - 0.10) + (R * EyeOffset).y * H / 1.70</c> above the floor
-    /// (1.68 m at 1.70 m, where people's eyes are about 1.59 m). The HMD route therefore gives the body whose
+    /// standing body of height H has its HMD at <c>(H - 0.10) + (R * EyeOffset).y * H / 1.70</c> above the floor,
+    /// higher on the head than a person's eyes are. The HMD route therefore gives the body whose
     /// devices match the user's, which is what the model was trained on; an entered stature gives a body a few
     /// centimetres taller than that (signals.md, "Height calibration").
     /// </summary>

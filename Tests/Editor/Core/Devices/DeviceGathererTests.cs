@@ -2,7 +2,7 @@ using System;
 using EgoMDM.Core;
 using NUnit.Framework;
 
-namespace EgoMDM.Tests.Devices
+namespace EgoMDM.Tests
 {
     public class DeviceGathererTests
     {

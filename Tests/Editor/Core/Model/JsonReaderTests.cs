@@ -3,7 +3,7 @@ using System.Text;
 using EgoMDM.Core;
 using NUnit.Framework;
 
-namespace EgoMDM.Tests.Model
+namespace EgoMDM.Tests
 {
     public class JsonReaderTests
     {

@@ -2,7 +2,7 @@ using System;
 using EgoMDM.Core;
 using NUnit.Framework;
 
-namespace EgoMDM.Tests.Retarget
+namespace EgoMDM.Tests
 {
     public class HumanoidRetargetTests
     {
@@ -157,11 +157,10 @@ namespace EgoMDM.Tests.Retarget
             // The avatar's forearm and hand turned by the same 0.8 rad about the forearm's direction.
             Assert.AreEqual(0.8f, Quat.Angle(bones0[18], bones1[18]), 1e-4f);
             Assert.AreEqual(0.8f, Quat.Angle(bones0[20], bones1[20]), 1e-4f);
-            Vec3 axis = Vec3.NormalizeOr(rest.Position(20) - rest.Position(18), Vec3.Zero);
-            Vec3 avatarForearm = Vec3.NormalizeOr(AvatarFk(rest, bones0, Vec3.Zero)[20] - AvatarFk(rest, bones0, Vec3.Zero)[18], Vec3.Zero);
+            Vec3[] q0 = AvatarFk(rest, bones0, Vec3.Zero);
+            Vec3 avatarForearm = Vec3.NormalizeOr(q0[20] - q0[18], Vec3.Zero);
             Quat delta = bones1[18] * Quat.Inverse(bones0[18]);
             Assert.Less(Vec3.Distance(delta * avatarForearm, avatarForearm), 1e-5f, "the turn is about the forearm");
-            Assert.IsTrue(axis.IsFinite);
         }
 
         [Test]
