@@ -55,6 +55,13 @@ namespace EgoMDM.Core
         TrackerCounters _counters;
         TickTimings _timings;
 
+        // Deferred mode: the ticks of this Update whose poses a caller decodes (at most the last two: only they
+        // reach the interpolation), in tick order.
+        const int MaxPending = 2;
+        readonly PendingTick[] _pending = new PendingTick[MaxPending];
+        int _pendingCount;
+        bool _deferDecode;
+
         public BodyTracker(IRecurrentEncoder encoder, IDenoiser denoiser, MotionModelInfo info, in BodyTrackerSettings settings)
         {
             int steps = settings.samplingSteps > 0 ? settings.samplingSteps : (info != null ? info.DefaultSamplingSteps : 5);
@@ -93,6 +100,61 @@ namespace EgoMDM.Core
             set => _sampler.SamplingSteps = value;
         }
 
+        /// <summary>
+        /// Deferred mode: a tick stops before decode + IK and leaves a <see cref="DecodeRequest"/>
+        /// (<see cref="PendingDecodeCount"/>, <see cref="PendingDecode"/>); the caller decodes it
+        /// (<see cref="DecodeRequest.Decode"/>, e.g. in one Burst job over every avatar) and hands the poses back with
+        /// <see cref="CompleteDecode"/>, after which <see cref="CurrentPose"/> and <see cref="Sample"/> are exactly what
+        /// the immediate mode gives. Until then they show the previous state. Ticks that ran in one
+        /// <see cref="Update"/> before its last two are not decoded (the interpolation never reaches them); the foot
+        /// plant and the recurrent state still see every tick. Switching the mode completes pending ticks first.
+        /// </summary>
+        public bool DeferDecode
+        {
+            get => _deferDecode;
+            set
+            {
+                if (value == _deferDecode) return;
+                CompletePendingInline();
+                _deferDecode = value;
+            }
+        }
+
+        /// <summary>Decode requests waiting for <see cref="CompleteDecode"/> (0 to 2; always 0 in immediate mode).</summary>
+        public int PendingDecodeCount => _pendingCount;
+
+        /// <summary>The <paramref name="index"/>-th pending request, oldest first.</summary>
+        public ref readonly DecodeRequest PendingDecode(int index)
+        {
+            if ((uint)index >= (uint)_pendingCount) throw new ArgumentOutOfRangeException(nameof(index));
+            return ref _pending[index].request;
+        }
+
+        /// <summary>
+        /// Hands back the poses decoded from the pending requests (<paramref name="decoded"/>[i] from
+        /// <see cref="PendingDecode"/>(i)) and makes them the tracker's poses, in tick order. A span shorter than
+        /// <see cref="PendingDecodeCount"/> is refused (ArgumentException) and nothing changes.
+        /// </summary>
+        public void CompleteDecode(ReadOnlySpan<BodyPose> decoded)
+        {
+            if (decoded.Length < _pendingCount)
+                throw new ArgumentException($"{_pendingCount} poses pending, {decoded.Length} given", nameof(decoded));
+            for (int i = 0; i < _pendingCount; i++) PushPose(decoded[i], _pending[i].time);
+            _pendingCount = 0;
+        }
+
+        /// <summary>Decodes pending requests on the calling thread (the fallback when nobody completed them).</summary>
+        public void CompletePendingInline()
+        {
+            for (int i = 0; i < _pendingCount; i++)
+            {
+                BodyPose pose = default;
+                DecodeRequest.Decode(_pending[i].request, ref pose);
+                PushPose(pose, _pending[i].time);
+            }
+            _pendingCount = 0;
+        }
+
         /// <summary>Changes the user's body (condition features, decoding); invalid shapes become the default.</summary>
         public void SetShape(in BodyShape shape)
         {
@@ -125,6 +187,7 @@ namespace EgoMDM.Core
             ResetInputs();
             _counters = default;
             _timings = default;
+            _pendingCount = 0;
             _poseCount = 0;
             _currentPose = BodyPose.Rest(_settings.shape, Vec3.Zero);
             _previousPose = _currentPose;
@@ -211,6 +274,8 @@ namespace EgoMDM.Core
         public int Update(double now)
         {
             if (!_clockStarted || !IsFinite(now)) return 0;
+            // A caller that never completed the last frame's requests still gets every pose, in order.
+            CompletePendingInline();
             // In double: a wild timestamp must not overflow the tick arithmetic into an endless loop.
             double due = System.Math.Floor((now - _clock.origin) * TickClock.Rate + 1e-9) - _clock.nextIndex + 1;
             if (due > _settings.maxCatchUpTicks)
@@ -248,7 +313,7 @@ namespace EgoMDM.Core
                 // Without the head there is no canonical frame: hold the pose rather than guess one.
                 _counters.heldTicks++;
                 _headLost = true;
-                PushPose(_currentPose, t);
+                HoldPose(t);
                 _timings = new TickTimings { signals = Stopwatch.GetTimestamp() - t0 };
                 return;
             }
@@ -272,9 +337,23 @@ namespace EgoMDM.Core
 
             Array.Copy(_sample, _planted, SampleLayout.Size);
             _planter.Apply(_planted, frame, _settings.ik.SanitizedFootPlantWeight);
-            BodyPose pose = default;
-            PoseDecoder.Decode(_planted, frame, head, left, right, _settings.shape, _settings.ik, ref pose);
-            PushPose(pose, t);
+            if (_deferDecode)
+            {
+                ref PendingTick slot = ref AppendPending(t);
+                slot.request.SetSample(_planted);
+                slot.request.frame = frame;
+                slot.request.head = head;
+                slot.request.left = left;
+                slot.request.right = right;
+                slot.request.shape = _settings.shape;
+                slot.request.ik = _settings.ik;
+            }
+            else
+            {
+                BodyPose pose = default;
+                PoseDecoder.Decode(_planted, frame, head, left, right, _settings.shape, _settings.ik, ref pose);
+                PushPose(pose, t);
+            }
             long t3 = Stopwatch.GetTimestamp();
             _timings = new TickTimings
             {
@@ -290,6 +369,40 @@ namespace EgoMDM.Core
         {
             _signals.Reset();
             _planter.Reset();
+        }
+
+        /// <summary>A tick without a head repeats the newest pose: in deferred mode the newest pending request
+        /// (decoding it again gives the same pose), or the newest completed pose.</summary>
+        void HoldPose(double t)
+        {
+            if (!_deferDecode) { PushPose(_currentPose, t); return; }
+            if (_pendingCount == 0)
+            {
+                // Nothing pending: the completed pose can be pushed now without reordering anything.
+                PushPose(_currentPose, t);
+                return;
+            }
+            DecodeRequest previous = _pending[_pendingCount - 1].request;
+            AppendPending(t).request = previous;
+        }
+
+        ref PendingTick AppendPending(double t)
+        {
+            if (_pendingCount == MaxPending)
+            {
+                // Only the last two ticks reach the interpolation; the older one is never shown.
+                _pending[0] = _pending[1];
+                _pendingCount--;
+            }
+            ref PendingTick slot = ref _pending[_pendingCount++];
+            slot.time = t;
+            return ref slot;
+        }
+
+        struct PendingTick
+        {
+            public double time;
+            public DecodeRequest request;
         }
 
         bool Present(int d, double t) =>
