@@ -15,10 +15,12 @@ namespace EgoMDM.Onnx
     /// </summary>
     public sealed class OnnxMotionModel : IRecurrentEncoder, IDenoiser, IDisposable
     {
-        public const string EncoderCondInput = "cond", EncoderStateInput = "h";
-        public const string EncoderContextOutput = "ctx", EncoderStateOutput = "h_out";
-        public const string DenoiserSampleInput = "x_t", DenoiserStepInput = "t", DenoiserContextInput = "ctx";
-        public const string DenoiserOutput = "x0";
+        // The names are the core's MotionTensorLayout, which the Sentis backend binds too.
+        public const string EncoderCondInput = MotionTensorLayout.EncoderConditionName, EncoderStateInput = MotionTensorLayout.EncoderStateName;
+        public const string EncoderContextOutput = MotionTensorLayout.EncoderContextName, EncoderStateOutput = MotionTensorLayout.EncoderStateOutName;
+        public const string DenoiserSampleInput = MotionTensorLayout.DenoiserSampleName, DenoiserStepInput = MotionTensorLayout.DenoiserStepName;
+        public const string DenoiserContextInput = MotionTensorLayout.DenoiserContextName;
+        public const string DenoiserOutput = MotionTensorLayout.DenoiserCleanName;
 
         readonly InferenceSession _encoder, _denoiser;
         readonly RunOptions _runOptions;
@@ -31,6 +33,7 @@ namespace EgoMDM.Onnx
 
         public ModelManifest Manifest { get; }
         public MotionModelInfo Info { get; }
+        public MotionTensorLayout Layout { get; }
         public string Folder { get; }
 
         public int InputSize => Manifest.ConditionSize;
@@ -44,6 +47,7 @@ namespace EgoMDM.Onnx
             Folder = folder;
             Manifest = manifest;
             Info = manifest.ToModelInfo();
+            Layout = new MotionTensorLayout(manifest.ConditionSize, manifest.StateSize, manifest.ContextSize, manifest.SampleSize);
             _encoder = encoder;
             _denoiser = denoiser;
             _runOptions = new RunOptions();
