@@ -96,7 +96,7 @@ namespace EgoMDM.Package.Tests
             var files = Directory.GetFiles(PackageRoot.Path, "*.asmdef", SearchOption.AllDirectories);
             var external = new HashSet<string>
             {
-                "Unity.Sentis", "Unity.Burst", "Unity.Mathematics", "Unity.Collections",
+                "Unity.Sentis", "Unity.InferenceEngine", "Unity.Burst", "Unity.Mathematics", "Unity.Collections",
                 "UnityEngine.TestRunner", "UnityEditor.TestRunner",
             };
             var all = new List<JsonElement>();

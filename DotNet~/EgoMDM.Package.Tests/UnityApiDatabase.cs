@@ -42,5 +42,15 @@ namespace EgoMDM.Package.Tests
         }
 
         public bool TryGetKind(string fqn, out string kind) => _kinds.TryGetValue(fqn, out kind);
+
+        /// <summary>Whether the database documents members of a type it has no row for (it lists
+        /// Unity.Jobs.IJobParallelFor.Execute but not the interface itself).</summary>
+        public bool HasMembersOf(string typeFqn)
+        {
+            string prefix = typeFqn.Replace('`', '_') + ".";
+            foreach (string fqn in _kinds.Keys)
+                if (fqn.StartsWith(prefix, StringComparison.Ordinal)) return true;
+            return false;
+        }
     }
 }

@@ -23,6 +23,8 @@ namespace EgoMDM.Package.Tests
                 Type owner = m as Type ?? m.DeclaringType;
                 if (PackageApiList.IsPackageNamespace(owner.Namespace))
                     problems.AddRange(Compare(fqn, kind, packageKinds.TryGetValue(fqn, out string k) ? k : null, "package-api.txt"));
+                else if (kind == "type" && !db.TryGetKind(fqn, out _) && db.HasMembersOf(fqn))
+                    continue; // a type the database knows only through its documented members
                 else
                     problems.AddRange(Compare(fqn, kind, db.TryGetKind(fqn, out string dk) ? dk : null, "unity6-api.db"));
             }

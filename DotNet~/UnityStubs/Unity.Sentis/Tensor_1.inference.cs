@@ -12,5 +12,6 @@ namespace Unity.Sentis
         public Tensor(TensorShape shape, bool clearOnInit = true) { }
         public void Upload(Unity.Collections.NativeArray<T> srcData) { }
         public System.ReadOnlySpan<T> AsReadOnlySpan() => throw null;
+        public Unity.Collections.NativeArray<T> DownloadToNativeArray() => throw null;
     }
 }

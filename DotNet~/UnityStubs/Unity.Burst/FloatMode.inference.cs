@@ -1,0 +1,7 @@
+namespace Unity.Burst
+{
+    public enum FloatMode
+    {
+        Strict = 1,
+    }
+}

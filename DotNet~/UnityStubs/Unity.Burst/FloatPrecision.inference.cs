@@ -1,0 +1,7 @@
+namespace Unity.Burst
+{
+    public enum FloatPrecision
+    {
+        Standard = 0,
+    }
+}

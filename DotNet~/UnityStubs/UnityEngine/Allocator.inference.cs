@@ -1,0 +1,7 @@
+namespace Unity.Collections
+{
+    public enum Allocator
+    {
+        Persistent = 4,
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    [System.AttributeUsage(System.AttributeTargets.Field)]
+    public sealed partial class SerializeField : System.Attribute
+    {
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public static partial class Time
+    {
+        public static int frameCount => throw null;
+    }
+}

@@ -1,0 +1,292 @@
+using System;
+using EgoMDM.Core;
+using UnityEngine;
+#if EGOMDM_INFERENCE_ENGINE
+using Unity.InferenceEngine;
+#else
+using Unity.Sentis;
+#endif
+
+namespace EgoMDM
+{
+    /// <summary>
+    /// A full-body humanoid from a headset and two controllers. Each frame: the device source's readings are
+    /// gathered (<see cref="DeviceGatherer"/>), moved from grip to wrist, fed to the core's
+    /// <see cref="BodyTracker"/>, which runs every due 60 Hz tick (signals, the Sentis encoder and denoiser) and
+    /// leaves a decode request; in LateUpdate one Burst job decodes and solves the IK of every avatar in the
+    /// scene (<see cref="PoseDecodeScheduler"/>), and each avatar's <see cref="HumanoidDriver"/> writes the
+    /// interpolated pose. Model, tracker, driver and buffers are made at OnEnable and released at OnDisable;
+    /// frames allocate nothing.
+    /// <para>A wrong model (missing asset, names or sizes that do not fit egomdm.json), a non-humanoid Animator or
+    /// no device source logs one error and disables the component; a failing device source or a non-finite pose
+    /// logs one warning and holds the last pose.</para>
+    /// </summary>
+    [AddComponentMenu("EgoMDM/EgoMDM Body")]
+    [HelpURL(DocumentationUrl)]
+    [DisallowMultipleComponent]
+    public sealed class EgoMDMBody : MonoBehaviour
+    {
+        /// <summary>The page that documents this component (Documentation~/unity-runtime.md).</summary>
+        public const string DocumentationUrl = "https://github.com/egomdm/com.egomdm.body/blob/main/Documentation~/unity-runtime.md";
+
+        [SerializeField]
+        [Tooltip("The humanoid avatar to drive; leave empty to build a mannequin of the user's size at enable.")]
+        Animator m_Animator;
+
+        [SerializeField]
+        [Tooltip("The XR Origin's camera floor offset: the tracking space the devices report in. Empty: world space.")]
+        Transform m_TrackingSpace;
+
+        [SerializeField]
+        [Tooltip("The recurrent encoder (Runtime/Models/egomdm_encoder.onnx).")]
+        ModelAsset m_EncoderModel;
+
+        [SerializeField]
+        [Tooltip("The denoiser (Runtime/Models/egomdm_denoiser.onnx).")]
+        ModelAsset m_DenoiserModel;
+
+        [SerializeField]
+        [Tooltip("The model's manifest (Runtime/Models/egomdm.json): sizes and normalisation of the two graphs.")]
+        TextAsset m_ModelManifest;
+
+        [SerializeField]
+        [Tooltip("Where the networks run: CPU (Burst, no per-frame allocation) or GPU (compute shaders).")]
+        InferenceDevice m_InferenceDevice = InferenceDevice.Cpu;
+
+        [SerializeField]
+        [Tooltip("Sampling, IK, the user's height, controller offsets and retargeting.")]
+        EgoMDMBodySettings m_Settings = EgoMDMBodySettings.Default;
+
+        [SerializeField]
+        [Tooltip("Off: the component updates itself every frame. On: nothing happens until Evaluate is called (tests, replays).")]
+        bool m_ManualUpdate;
+
+        IDeviceSource m_DeviceSource;
+        IDeviceSource m_ActiveSource;
+        SentisMotionModel m_Model;
+        BodyTracker m_Tracker;
+        HumanoidDriver m_Driver;
+        Animator m_BuiltMannequin;
+        DeviceGatherer m_Gatherer;
+        GripToWrist m_GripToWrist;
+        BodyShape m_UserShape;
+        BodyPose m_Pose;
+        readonly DeviceReading[] m_Readings = new DeviceReading[DevicePose.DeviceCount];
+        readonly DevicePose[] m_Samples = new DevicePose[DevicePose.DeviceCount];
+        readonly bool[] m_Fresh = new bool[DevicePose.DeviceCount];
+        double m_LastTime = double.NaN;
+        bool m_Ready, m_Registered;
+        bool m_WarnedSource, m_WarnedPose;
+
+        /// <summary>The humanoid to drive; null builds a mannequin at enable (<see cref="Mannequin.Build"/>). Takes
+        /// effect at the next enable.</summary>
+        public Animator animator { get => m_Animator; set => m_Animator = value; }
+
+        /// <summary>Where the devices come from; null uses <see cref="DeviceSources.CreateDefault"/> with
+        /// <see cref="trackingSpace"/>. Takes effect at the next enable.</summary>
+        public IDeviceSource deviceSource { get => m_DeviceSource; set => m_DeviceSource = value; }
+
+        /// <summary>The XR Origin's camera-floor-offset transform; the pose is written relative to it.</summary>
+        public Transform trackingSpace { get => m_TrackingSpace; set => m_TrackingSpace = value; }
+
+        /// <summary>True: Update and LateUpdate do nothing and <see cref="Evaluate"/> drives the avatar.</summary>
+        public bool manualUpdate { get => m_ManualUpdate; set => m_ManualUpdate = value; }
+
+        public ModelAsset encoderModel { get => m_EncoderModel; set => m_EncoderModel = value; }
+        public ModelAsset denoiserModel { get => m_DenoiserModel; set => m_DenoiserModel = value; }
+        public TextAsset modelManifest { get => m_ModelManifest; set => m_ModelManifest = value; }
+        public InferenceDevice inferenceDevice { get => m_InferenceDevice; set => m_InferenceDevice = value; }
+
+        /// <summary>The settings; sampling and IK changes apply at once, the rest at the next enable.</summary>
+        public EgoMDMBodySettings settings
+        {
+            get => m_Settings;
+            set
+            {
+                m_Settings = value;
+                if (m_Tracker == null) return;
+                m_Tracker.SamplingSteps = value.samplingSteps > 0 ? value.samplingSteps : m_Tracker.Sampler.Info.DefaultSamplingSteps;
+                m_Tracker.SetIk(value.ik);
+            }
+        }
+
+        /// <summary>Model loaded and avatar bound: the component is running.</summary>
+        public bool isReady => m_Ready;
+
+        /// <summary>The pose last written to the avatar (tracking space; the rest pose before the first).</summary>
+        public ref readonly BodyPose currentPose => ref m_Pose;
+
+        /// <summary>The user's body the tracker decodes with.</summary>
+        public BodyShape userShape => m_UserShape;
+
+        /// <summary>Raised after every frame that wrote a new pose.</summary>
+        public event Action<EgoMDMBody> poseUpdated;
+
+        /// <summary>Changes the user's height (m) now: decoding and the avatar's scale follow from the next tick.</summary>
+        public void SetUserHeight(float metres)
+        {
+            m_Settings.userHeight = metres;
+            m_UserShape = m_Settings.UserShape();
+            m_Tracker?.SetShape(m_UserShape);
+        }
+
+        void OnEnable()
+        {
+            if (TryStart(out string error)) return;
+            Debug.LogError($"EgoMDM Body '{name}': {error} The component disables itself.", this);
+            Stop();
+            enabled = false;
+        }
+
+        void OnDisable() => Stop();
+
+        void Update()
+        {
+            if (m_ManualUpdate || !m_Ready) return;
+            Tick(Time.unscaledTimeAsDouble);
+        }
+
+        void LateUpdate()
+        {
+            if (m_ManualUpdate || !m_Ready) return;
+            PoseDecodeScheduler.RunFrame(Time.frameCount);
+        }
+
+        /// <summary>
+        /// Reads the devices, runs the ticks due at <paramref name="time"/> (seconds, the devices' clock), decodes
+        /// and solves them (the decode job, completed here) and writes the avatar. Does nothing unless
+        /// <see cref="isReady"/>.
+        /// </summary>
+        public void Evaluate(double time)
+        {
+            if (!m_Ready) return;
+            Tick(time);
+            PoseDecodeScheduler.RunOne(this);
+        }
+
+        bool TryStart(out string error)
+        {
+            if (!ModelDescription.TryRead(m_ModelManifest, out ModelDescription description, out error)) return false;
+            if (!SentisMotionModel.TryCreate(m_EncoderModel, m_DenoiserModel, description.layout, m_InferenceDevice, out m_Model, out error))
+                return false;
+            m_UserShape = m_Settings.UserShape();
+            try
+            {
+                BodyTrackerSettings ts = m_Settings.ToTrackerSettings();
+                m_Tracker = new BodyTracker(m_Model, m_Model, description.info, ts) { DeferDecode = true };
+            }
+            catch (ArgumentException e)
+            {
+                error = $"the model does not fit the pipeline ({e.Message}).";
+                return false;
+            }
+            Animator target = m_Animator;
+            if (target == null)
+            {
+                m_BuiltMannequin = Mannequin.Build(transform, m_UserShape);
+                target = m_BuiltMannequin;
+                if (target == null) { error = "no Animator is assigned and no mannequin could be built."; return false; }
+            }
+            if (!HumanoidDriver.TryCreate(target, out m_Driver, out string driverError))
+            {
+                error = $"the avatar cannot be driven: {driverError}";
+                return false;
+            }
+            m_Driver.mode = m_Settings.retargetMode;
+            m_ActiveSource = m_DeviceSource ?? DeviceSources.CreateDefault(m_TrackingSpace);
+            if (m_ActiveSource == null)
+            {
+                error = "no device source: assign deviceSource, or install OpenXR so that the default XR source exists.";
+                return false;
+            }
+            m_Gatherer = DeviceGatherer.Create();
+            m_GripToWrist = GripToWrist.For(m_Settings.controllerProfile);
+            m_Pose = BodyPose.Rest(m_UserShape, Vec3.Zero);
+            m_LastTime = double.NaN;
+            m_WarnedSource = m_WarnedPose = false;
+            PoseDecodeScheduler.Register(this);
+            m_Registered = true;
+            m_Ready = true;
+            return true;
+        }
+
+        void Stop()
+        {
+            m_Ready = false;
+            if (m_Registered) PoseDecodeScheduler.Unregister(this);
+            m_Registered = false;
+            m_Driver?.Dispose();
+            m_Driver = null;
+            m_Model?.Dispose();
+            m_Model = null;
+            m_Tracker = null;
+            m_ActiveSource = null;
+            if (m_BuiltMannequin != null) Destroy(m_BuiltMannequin.gameObject);
+            m_BuiltMannequin = null;
+        }
+
+        void Tick(double time)
+        {
+            Span<DeviceReading> readings = m_Readings;
+            for (int d = 0; d < readings.Length; d++) readings[d] = DeviceReading.Disconnected(time);
+            try
+            {
+                m_ActiveSource.Read(readings);
+            }
+            catch (Exception e)
+            {
+                // A source that throws is treated as no devices this frame: the tracker holds the pose.
+                if (!m_WarnedSource) Debug.LogWarning($"EgoMDM Body '{name}': the device source failed ({e.Message}); holding the pose.", this);
+                m_WarnedSource = true;
+                for (int d = 0; d < readings.Length; d++) readings[d] = DeviceReading.Disconnected(time);
+            }
+            m_Gatherer.Gather(readings, m_Samples, m_Fresh);
+            for (int d = 0; d < DevicePose.DeviceCount; d++)
+            {
+                if (!m_Fresh[d]) continue;
+                var device = (Device)d;
+                DevicePose sample = device == Device.Head ? m_Samples[d] : m_GripToWrist.Apply(device, m_Samples[d]);
+                m_Tracker.AddSample(device, sample);
+            }
+            m_Tracker.Update(time);
+            m_LastTime = time;
+        }
+
+        /// <summary>Copies this frame's decode requests into <paramref name="destination"/>; returns how many.</summary>
+        internal int CollectRequests(Span<DecodeRequest> destination)
+        {
+            if (!m_Ready) return 0;
+            int n = Math.Min(m_Tracker.PendingDecodeCount, destination.Length);
+            for (int i = 0; i < n; i++) destination[i] = m_Tracker.PendingDecode(i);
+            return n;
+        }
+
+        /// <summary>Takes the decoded poses back, samples the display pose and writes the avatar.</summary>
+        internal void ApplyPoses(ReadOnlySpan<BodyPose> decoded)
+        {
+            if (!m_Ready) return;
+            if (decoded.Length == m_Tracker.PendingDecodeCount) m_Tracker.CompleteDecode(decoded);
+            else m_Tracker.CompletePendingInline();
+            if (!m_Tracker.HasPose || double.IsNaN(m_LastTime)) return;
+            BodyPose display = m_Pose;
+            m_Tracker.Sample(m_LastTime - m_Settings.SanitizedDisplayDelay, ref display);
+            if (!IsFinite(display))
+            {
+                if (!m_WarnedPose) Debug.LogWarning($"EgoMDM Body '{name}': a non-finite pose was produced; holding the last one.", this);
+                m_WarnedPose = true;
+                return;
+            }
+            m_Pose = display;
+            m_Driver.Apply(m_Pose, m_UserShape, m_TrackingSpace);
+            poseUpdated?.Invoke(this);
+        }
+
+        static bool IsFinite(in BodyPose pose)
+        {
+            if (!pose.rootPosition.IsFinite) return false;
+            for (int j = 0; j < Skeleton.JointCount; j++)
+                if (!pose.Position(j).IsFinite || !pose.GlobalRotation(j).IsFinite) return false;
+            return true;
+        }
+    }
+}

@@ -1,0 +1,108 @@
+using System;
+using System.Collections.Generic;
+using EgoMDM.Core;
+using Unity.Collections;
+using Unity.Jobs;
+
+namespace EgoMDM
+{
+    /// <summary>
+    /// The scene-wide half of a frame: after every avatar has run its ticks (inference, in its Update), the first
+    /// avatar's LateUpdate collects every enabled avatar's pending decode requests into one persistent
+    /// NativeArray, schedules one <see cref="DecodePosesJob"/> over all of them, completes it (the frame's only
+    /// sync point) and hands each avatar its poses to write. Arrays grow when avatars register, never per frame.
+    /// Main thread only.
+    /// </summary>
+    public static class PoseDecodeScheduler
+    {
+        /// <summary>Requests one tracker can leave per update (its last two ticks).</summary>
+        public const int RequestsPerAvatar = 2;
+        const int InnerLoopBatch = 1;
+
+        static readonly List<EgoMDMBody> s_Bodies = new List<EgoMDMBody>();
+        static readonly List<int> s_Counts = new List<int>();
+        static NativeArray<DecodeRequest> s_Requests;
+        static NativeArray<BodyPose> s_Poses;
+        static int s_LastFrame = int.MinValue;
+
+        /// <summary>Avatars taking part.</summary>
+        public static int Count => s_Bodies.Count;
+
+        internal static void Register(EgoMDMBody body)
+        {
+            if (s_Bodies.Contains(body)) return;
+            s_Bodies.Add(body);
+            s_Counts.Add(0);
+            EnsureCapacity(s_Bodies.Count * RequestsPerAvatar);
+        }
+
+        internal static void Unregister(EgoMDMBody body)
+        {
+            int at = s_Bodies.IndexOf(body);
+            if (at < 0) return;
+            s_Bodies.RemoveAt(at);
+            s_Counts.RemoveAt(at);
+            if (s_Bodies.Count == 0) DisposeArrays();
+        }
+
+        static void EnsureCapacity(int n)
+        {
+            if (s_Requests.IsCreated && s_Requests.Length >= n) return;
+            DisposeArrays();
+            s_Requests = new NativeArray<DecodeRequest>(n, Allocator.Persistent, NativeArrayOptions.UninitializedMemory);
+            s_Poses = new NativeArray<BodyPose>(n, Allocator.Persistent, NativeArrayOptions.UninitializedMemory);
+        }
+
+        static void DisposeArrays()
+        {
+            if (s_Requests.IsCreated) s_Requests.Dispose();
+            if (s_Poses.IsCreated) s_Poses.Dispose();
+        }
+
+        /// <summary>Decodes and writes every automatically updated avatar, once per frame however often it is called.</summary>
+        internal static void RunFrame(int frame)
+        {
+            if (frame == s_LastFrame) return;
+            s_LastFrame = frame;
+            Run(null);
+        }
+
+        /// <summary>Decodes and writes one avatar now (<see cref="EgoMDMBody.Evaluate"/>), with the same job.</summary>
+        internal static void RunOne(EgoMDMBody body) => Run(body);
+
+        static void Run(EgoMDMBody only)
+        {
+            if (s_Bodies.Count == 0) return;
+            EnsureCapacity(s_Bodies.Count * RequestsPerAvatar);
+            Span<DecodeRequest> requests = s_Requests.AsSpan();
+            int n = 0;
+            for (int i = 0; i < s_Bodies.Count; i++)
+            {
+                EgoMDMBody body = s_Bodies[i];
+                int count = Takes(body, only) ? body.CollectRequests(requests.Slice(n, RequestsPerAvatar)) : 0;
+                s_Counts[i] = count;
+                n += count;
+            }
+            if (n > 0)
+            {
+                var job = new DecodePosesJob { requests = s_Requests, poses = s_Poses };
+                JobHandle handle = job.Schedule(n, InnerLoopBatch);
+                JobHandle.ScheduleBatchedJobs();
+                handle.Complete();
+            }
+            ReadOnlySpan<BodyPose> poses = s_Poses.AsReadOnlySpan();
+            int at = 0;
+            for (int i = 0; i < s_Bodies.Count; i++)
+            {
+                EgoMDMBody body = s_Bodies[i];
+                if (!Takes(body, only)) continue;
+                int count = s_Counts[i];
+                body.ApplyPoses(poses.Slice(at, count));
+                at += count;
+            }
+        }
+
+        static bool Takes(EgoMDMBody body, EgoMDMBody only) =>
+            only != null ? body == only : !body.manualUpdate;
+    }
+}
