@@ -1,0 +1,8 @@
+// Compile-only stand-in for com.unity.test-framework's LogAssert (the overload the EgoMDMBody tests use).
+namespace UnityEngine.TestTools
+{
+    public static partial class LogAssert
+    {
+        public static void Expect(LogType type, System.Text.RegularExpressions.Regex message) { }
+    }
+}
