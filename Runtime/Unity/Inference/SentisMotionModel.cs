@@ -23,10 +23,10 @@ namespace EgoMDM
     public sealed class SentisMotionModel : IRecurrentEncoder, IDenoiser, IDisposable
     {
         readonly MotionTensorLayout _layout;
-        readonly Worker _encoder, _denoiser;
-        readonly Tensor<float> _cond, _state, _noisy, _step, _context;
-        NativeArray<float> _condIn, _stateIn, _noisyIn, _stepIn, _contextIn;
         readonly bool _gpu;
+        Worker _encoder, _denoiser;
+        Tensor<float> _cond, _state, _noisy, _step, _context;
+        NativeArray<float> _condIn, _stateIn, _noisyIn, _stepIn, _contextIn;
         bool _disposed;
 
         public MotionTensorLayout Layout => _layout;
@@ -39,10 +39,16 @@ namespace EgoMDM
         public int SampleSize => _layout.SampleSize;
         int IDenoiser.ConditionSize => _layout.ContextSize;
 
-        SentisMotionModel(MotionTensorLayout layout, Model encoder, Model denoiser, InferenceDevice device)
+        SentisMotionModel(MotionTensorLayout layout, InferenceDevice device)
         {
             _layout = layout;
             _gpu = device == InferenceDevice.Gpu;
+        }
+
+        /// <summary>Makes the workers, tensors and staging arrays; what was made before a failure is released by
+        /// <see cref="Dispose"/>.</summary>
+        void Open(MotionTensorLayout layout, Model encoder, Model denoiser)
+        {
             BackendType backend = _gpu ? BackendType.GPUCompute : BackendType.CPU;
             _encoder = new Worker(encoder, backend);
             _denoiser = new Worker(denoiser, backend);
@@ -89,7 +95,8 @@ namespace EgoMDM
             if (error != null) return false;
             try
             {
-                model = new SentisMotionModel(layout, e, d, device);
+                model = new SentisMotionModel(layout, device);
+                model.Open(layout, e, d);
                 model.WarmUp();
                 return true;
             }
