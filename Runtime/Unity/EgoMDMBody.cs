@@ -74,6 +74,8 @@ namespace EgoMDM
         readonly DeviceReading[] m_Readings = new DeviceReading[DevicePose.DeviceCount];
         readonly DevicePose[] m_Samples = new DevicePose[DevicePose.DeviceCount];
         readonly bool[] m_Fresh = new bool[DevicePose.DeviceCount];
+        readonly StandingHeightCalibrator m_Calibrator = new StandingHeightCalibrator();
+        bool m_Calibrating;
         double m_LastTime = double.NaN;
         bool m_Ready, m_Registered;
         bool m_WarnedSource, m_WarnedPose;
@@ -122,12 +124,52 @@ namespace EgoMDM
         /// <summary>Raised after every frame that wrote a new pose.</summary>
         public event Action<EgoMDMBody> poseUpdated;
 
-        /// <summary>Changes the user's height (m) now: decoding and the avatar's scale follow from the next tick.</summary>
-        public void SetUserHeight(float metres)
+        /// <summary>Raised when <see cref="StartHeightCalibration"/> has measured the user (the height is in
+        /// <see cref="settings"/>).</summary>
+        public event Action<EgoMDMBody> heightCalibrated;
+
+        /// <summary>Whether a standing height measurement is running.</summary>
+        public bool isCalibratingHeight => m_Calibrating;
+
+        /// <summary>
+        /// Changes the user's height (m; 0: the default body) now: decoding and the avatar's scale follow from the
+        /// next tick. False, with a warning, for a height the core refuses (the body is unchanged).
+        /// </summary>
+        public bool SetUserHeight(float metres)
         {
+            EgoMDMBodySettings s = m_Settings;
+            s.userHeight = metres;
+            if (!s.TryGetUserShape(out BodyShape shape, out string error))
+            {
+                Debug.LogWarning($"EgoMDM Body '{name}': {error}; the body is unchanged.", this);
+                return false;
+            }
             m_Settings.userHeight = metres;
-            m_UserShape = m_Settings.UserShape();
+            m_UserShape = shape;
             m_Tracker?.SetShape(m_UserShape);
+            return true;
+        }
+
+        /// <summary>
+        /// Measures the user's height from the headset while they stand still and look ahead
+        /// (<see cref="StandingHeightCalibrator"/>; the tracking space's origin must be on the floor); when it
+        /// succeeds the height is applied as by <see cref="SetUserHeight"/> and <see cref="heightCalibrated"/> is
+        /// raised. Frames during a measurement may allocate the calibrator's refusal messages.
+        /// </summary>
+        public void StartHeightCalibration()
+        {
+            m_Calibrator.Clear();
+            m_Calibrating = true;
+        }
+
+        public void CancelHeightCalibration() => m_Calibrating = false;
+
+        void CalibrationStep(in DevicePose hmd)
+        {
+            m_Calibrator.Add(hmd);
+            if (!m_Calibrator.TryCalibrate(out _, out float height, out _)) return;
+            m_Calibrating = false;
+            if (SetUserHeight(height)) heightCalibrated?.Invoke(this);
         }
 
         void OnEnable()
@@ -169,7 +211,11 @@ namespace EgoMDM
             if (!ModelDescription.TryRead(m_ModelManifest, out ModelDescription description, out error)) return false;
             if (!SentisMotionModel.TryCreate(m_EncoderModel, m_DenoiserModel, description.layout, m_InferenceDevice, out m_Model, out error))
                 return false;
-            m_UserShape = m_Settings.UserShape();
+            if (!m_Settings.TryGetUserShape(out m_UserShape, out string heightError))
+            {
+                error = $"the user's height in the settings is refused ({heightError}); enter 0 for the default body.";
+                return false;
+            }
             try
             {
                 BodyTrackerSettings ts = m_Settings.ToTrackerSettings();
@@ -204,6 +250,7 @@ namespace EgoMDM
             m_Pose = BodyPose.Rest(m_UserShape, Vec3.Zero);
             m_LastTime = double.NaN;
             m_WarnedSource = m_WarnedPose = false;
+            m_Calibrating = false;
             PoseDecodeScheduler.Register(this);
             m_Registered = true;
             m_Ready = true;
@@ -247,6 +294,7 @@ namespace EgoMDM
                 var device = (Device)d;
                 DevicePose sample = device == Device.Head ? m_Samples[d] : m_GripToWrist.Apply(device, m_Samples[d]);
                 m_Tracker.AddSample(device, sample);
+                if (device == Device.Head && m_Calibrating) CalibrationStep(sample);
             }
             m_Tracker.Update(time);
             m_LastTime = time;

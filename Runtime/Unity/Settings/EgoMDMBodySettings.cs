@@ -26,7 +26,7 @@ namespace EgoMDM
         [Tooltip("Limb IK limits and weights, the head anchor to the headset and the foot plant (soft reach per limb).")]
         public IkSettings ik;
 
-        [Tooltip("The user's height in metres (crown to floor); 0 uses the default body (1.75 m class). Change it with EgoMDMBody.SetUserHeight or by calibration.")]
+        [Tooltip("The user's height in metres; 0 uses the default body. Set it here, with EgoMDMBody.SetUserHeight, or measure it standing with EgoMDMBody.StartHeightCalibration.")]
         [Min(0f)]
         public float userHeight;
 
@@ -54,14 +54,18 @@ namespace EgoMDM
             displayDelay = DefaultDisplayDelay,
         };
 
-        /// <summary>The user's body: the default body scaled to <see cref="userHeight"/> (the default for 0 or an
-        /// implausible height outside 0.5..2.5 m).</summary>
-        public readonly BodyShape UserShape()
+        /// <summary>The user's body: the default body scaled to <see cref="userHeight"/>
+        /// (<see cref="HeightCalibration.TryFromHeight"/>); the default body for 0. False with the reason for a height
+        /// the core refuses (then <paramref name="shape"/> is the default body).</summary>
+        public readonly bool TryGetUserShape(out BodyShape shape, out string error)
         {
-            BodyShape d = BodyShape.Default;
-            if (!(userHeight >= 0.5f && userHeight <= 2.5f)) return d;
-            return d.Scaled(userHeight / d.Height);
+            error = null;
+            shape = BodyShape.Default;
+            if (userHeight == 0f) return true;
+            return HeightCalibration.TryFromHeight(userHeight, out shape, out error);
         }
+
+        public readonly BodyShape UserShape() => TryGetUserShape(out BodyShape shape, out _) ? shape : BodyShape.Default;
 
         /// <summary>The core tracker's settings for these (the input guards keep the core's defaults).</summary>
         public readonly BodyTrackerSettings ToTrackerSettings()
