@@ -10,6 +10,9 @@ namespace EgoMDM.Core
     /// <see cref="Sample"/>.
     /// Everything is allocated in the constructor; <see cref="AddSample"/>, <see cref="Update"/> and
     /// <see cref="Sample"/> allocate nothing. Not thread-safe: one tracker per avatar.
+    /// <para>In deferred mode (<see cref="DeferDecode"/>, the Unity runtime's) a tick stops before decode + IK and
+    /// leaves a <see cref="DecodeRequest"/> that the caller decodes (one Burst job over every avatar) and hands back
+    /// with <see cref="CompleteDecode"/>; the poses are bit-identical to the immediate mode's.</para>
     /// <para>Bad input, each with a fixed behaviour (counted in <see cref="Counters"/>):
     /// a sample with a NaN or infinite value is dropped and its device is untracked at the next tick;
     /// a zero quaternion is replaced by the device's previous rotation (identity before any);

@@ -57,6 +57,8 @@ namespace EgoMDM
         {
             if (s_Requests.IsCreated) s_Requests.Dispose();
             if (s_Poses.IsCreated) s_Poses.Dispose();
+            // Frame numbers restart with play mode (also without a domain reload).
+            s_LastFrame = int.MinValue;
         }
 
         /// <summary>Decodes and writes every automatically updated avatar, once per frame however often it is called.</summary>
