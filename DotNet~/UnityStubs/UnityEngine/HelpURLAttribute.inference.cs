@@ -1,7 +1,7 @@
 namespace UnityEngine
 {
     [System.AttributeUsage(System.AttributeTargets.Class)]
-    public sealed partial class HelpURLAttribute : System.Attribute
+    public partial class HelpURLAttribute : System.Attribute
     {
         public HelpURLAttribute(string url) { }
     }

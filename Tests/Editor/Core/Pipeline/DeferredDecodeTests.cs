@@ -162,6 +162,15 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void DecodeRequestAndBodyPoseHoldNoReferences()
+        {
+            // NativeArray<T> and Burst jobs take only unmanaged structs.
+            Assert.IsFalse(System.Runtime.CompilerServices.RuntimeHelpers.IsReferenceOrContainsReferences<DecodeRequest>());
+            Assert.IsFalse(System.Runtime.CompilerServices.RuntimeHelpers.IsReferenceOrContainsReferences<BodyPose>());
+            Assert.GreaterOrEqual(Marshal.SizeOf<DecodeRequest>(), DecodeRequest.SampleSize * sizeof(float), "the sample is stored inline");
+        }
+
+        [Test]
         public void DecodeRequestDecodesLikeThePoseDecoder()
         {
             var request = new DecodeRequest();
