@@ -162,6 +162,34 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void SwitchingModesOrResettingLosesNoPendingPoseAndKeepsNoStaleOne()
+        {
+            var immediate = Create(BodyShape.Default);
+            var deferred = Create(BodyShape.Default);
+            deferred.DeferDecode = true;
+            for (int i = 0; i < 4; i++)
+            {
+                double t = i / 60.0;
+                var head = new DevicePose(new Vec3(0.02f * i, 1.6f, 0.03f * i), Quat.YawRotation(0.1f * i), true, t);
+                immediate.AddSample(Device.Head, head);
+                deferred.AddSample(Device.Head, head);
+            }
+            immediate.Update(3 / 60.0 + 1e-7);
+            deferred.Update(3 / 60.0 + 1e-7);
+            Assert.AreEqual(2, deferred.PendingDecodeCount);
+            deferred.DeferDecode = false; // completes the pending ticks first
+            Assert.AreEqual(0, deferred.PendingDecodeCount);
+            AssertSame(immediate.CurrentPose, deferred.CurrentPose, "after switching to immediate");
+            deferred.DeferDecode = true;
+            deferred.AddSample(Device.Head, new DevicePose(new Vec3(0f, 1.6f, 0.2f), Quat.Identity, true, 4 / 60.0));
+            deferred.Update(4 / 60.0 + 1e-7);
+            Assert.AreEqual(1, deferred.PendingDecodeCount);
+            deferred.Reset();
+            Assert.AreEqual(0, deferred.PendingDecodeCount, "a new session drops the old session's requests");
+            Assert.IsFalse(deferred.HasPose);
+        }
+
+        [Test]
         public void DecodeRequestAndBodyPoseHoldNoReferences()
         {
             // NativeArray<T> and Burst jobs take only unmanaged structs.
