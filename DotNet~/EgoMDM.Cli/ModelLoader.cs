@@ -1,4 +1,5 @@
 using System.IO;
+using EgoMDM.Core;
 using EgoMDM.Onnx;
 
 namespace EgoMDM.Cli

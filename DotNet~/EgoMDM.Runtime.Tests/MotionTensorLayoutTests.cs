@@ -35,7 +35,7 @@ namespace EgoMDM.Runtime.Tests
         public void TheLayoutIsWhatTheBundledGraphsDeclare()
         {
             string folder = BundledModel.ModelFolder();
-            ModelManifest m = ModelManifest.Load(folder);
+            ModelManifest m = ModelFolder.ReadManifest(folder);
             MotionTensorLayout layout = LayoutOf(m);
             Assert.IsNull(layout.CheckContract());
             Assert.AreEqual(69, layout.condition.width);

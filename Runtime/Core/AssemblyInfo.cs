@@ -14,3 +14,4 @@ using System.Runtime.CompilerServices;
 [assembly: InternalsVisibleTo("egomdm")]
 [assembly: InternalsVisibleTo("EgoMDM.Benchmarks")]
 [assembly: InternalsVisibleTo("EgoMDM.Unity.CompileCheck")]
+[assembly: InternalsVisibleTo("EgoMDM.Unity.CompileCheck.InferenceEngine")]

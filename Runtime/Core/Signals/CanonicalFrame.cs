@@ -8,7 +8,7 @@ namespace EgoMDM.Core
     /// user stands and which way they face.
     /// </summary>
     [Serializable]
-    internal struct CanonicalFrame
+    public struct CanonicalFrame
     {
         /// <summary>O_t = (hmd.x, 0, hmd.z).</summary>
         public Vec3 origin;
