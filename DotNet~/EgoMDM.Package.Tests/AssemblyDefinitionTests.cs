@@ -98,6 +98,7 @@ namespace EgoMDM.Package.Tests
             {
                 "Unity.Sentis", "Unity.Burst", "Unity.Mathematics", "Unity.Collections",
                 "UnityEngine.TestRunner", "UnityEditor.TestRunner",
+                "Unity.InputSystem", "Unity.InputSystem.TestFramework", "Unity.XR.CoreUtils",
             };
             var all = new List<JsonElement>();
             foreach (string f in files)

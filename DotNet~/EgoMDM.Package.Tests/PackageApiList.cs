@@ -20,7 +20,11 @@ namespace EgoMDM.Package.Tests
 
         /// <summary>Namespaces whose API is documented only with their packages (not in the database).</summary>
         public static readonly string[] PackageNamespaces =
-            { "Unity.Mathematics", "Unity.Burst", "Unity.Sentis", "Unity.InferenceEngine", "UnityEngine.XR.OpenXR" };
+            {
+                "Unity.Mathematics", "Unity.Burst", "Unity.Sentis", "Unity.InferenceEngine", "UnityEngine.XR.OpenXR",
+                // The database records part of the Input System, with its properties as fields: its sources decide.
+                "UnityEngine.InputSystem", "Unity.XR.CoreUtils",
+            };
 
         public readonly List<Entry> Entries = new List<Entry>();
         public readonly List<string> Errors = new List<string>();

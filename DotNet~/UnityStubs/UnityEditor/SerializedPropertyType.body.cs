@@ -1,0 +1,7 @@
+namespace UnityEditor
+{
+    public enum SerializedPropertyType
+    {
+        ObjectReference = 5,
+    }
+}

@@ -1,0 +1,6 @@
+namespace UnityEngine
+{
+    public sealed partial class AudioListener : Behaviour
+    {
+    }
+}
