@@ -1,3 +1,4 @@
+using System;
 using EgoMDM.Core;
 using NUnit.Framework;
 using UnityEngine;
@@ -6,44 +7,42 @@ using UnityEngine.XR;
 namespace EgoMDM.Tests.Runtime
 {
     /// <summary>PlayMode, without a headset (as in CI): every device is absent, so the fallbacks are what shows.</summary>
-    public class XRDeviceSourceTests
+    public class XRInputDevicesSourceTests
     {
         [Test]
-        public void AnAbsentDeviceIsUntrackedAndKeepsItsLastPose()
+        public void AnAbsentDeviceReadsAsDisconnected()
         {
-            var pose = new DevicePose(new Vec3(1f, 2f, 3f), new Quat(0f, 0.6f, 0f, 0.8f), true, 0.5);
-            bool present = XRDeviceSource.Read(default(InputDevice), 1.25, ref pose);
-            Assert.IsFalse(present);
-            Assert.IsFalse(pose.isTracked);
-            Assert.AreEqual(1.25, pose.timestamp);
-            Assert.AreEqual(new Vec3(1f, 2f, 3f), pose.position);
-            Assert.AreEqual(new Quat(0f, 0.6f, 0f, 0.8f), pose.rotation);
+            DeviceReading r = XRInputDevicesSource.Read(default(InputDevice), 1.25, true);
+            Assert.IsFalse(r.connected);
+            Assert.IsFalse(r.isTracked);
+            Assert.AreEqual(DeviceTrackingFlags.None, r.trackingState);
+            Assert.AreEqual(1.25, r.timestamp);
+            Assert.AreEqual(Quat.Identity, r.rotation);
         }
 
         [Test]
-        public void WithoutDevicesEveryPoseIsUntrackedWithIdentityRotation()
+        public void WithoutDevicesEveryReadingIsDisconnectedAndTimestampsAdvance()
         {
             if (InputDevices.GetDeviceAtXRNode(XRNode.Head).isValid) Assert.Ignore("a headset is connected");
-            var go = new GameObject("XRDeviceSourceTests");
+            var go = new GameObject("XRInputDevicesSourceTests");
             try
             {
-                var source = go.AddComponent<XRDeviceSource>();
-                int polls = 0;
-                source.Polled += s => polls++;
-                source.Poll(2.0);
-                Assert.AreEqual(1, polls);
-                Assert.AreEqual(DevicePose.DeviceCount, source.Poses.Length);
+                IDeviceSource source = new XRInputDevicesSource(go.transform);
+                var readings = new DeviceReading[DevicePose.DeviceCount];
+                source.Read(readings);
+                double first = readings[0].timestamp;
                 for (int d = 0; d < DevicePose.DeviceCount; d++)
                 {
-                    DevicePose p = source[(Device)d];
-                    Assert.IsFalse(p.isTracked, "device " + d);
-                    Assert.AreEqual(Quat.Identity, p.rotation);
-                    Assert.AreEqual(2.0, p.timestamp);
+                    Assert.IsFalse(readings[d].connected, "device " + d);
+                    Assert.IsFalse(readings[d].isTracked, "device " + d);
+                    Assert.AreEqual(Quat.Identity, readings[d].rotation);
+                    Assert.AreEqual(first, readings[d].timestamp, "one frame's readings share the moment they were read");
                 }
+                Assert.That(first, Is.GreaterThan(0.0));
             }
             finally
             {
-                Object.DestroyImmediate(go);
+                UnityEngine.Object.DestroyImmediate(go);
             }
         }
     }

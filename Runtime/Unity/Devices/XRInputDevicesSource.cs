@@ -6,95 +6,62 @@ using UnityEngine.XR;
 namespace EgoMDM
 {
     /// <summary>
-    /// Reads the headset and both controllers from <see cref="InputDevices"/> once per frame into the core's
-    /// <see cref="DevicePose"/>s, in the device order of signals.md (head, left, right). OpenXR reports poses in the
-    /// tracking space of the XR Origin; with <see cref="trackingSpace"/> set they are moved into world space, the
-    /// space the avatar lives in.
-    /// Position validity is OpenXR's <c>isTracked</c>, the model's mask (signals.md): a controller out of the
-    /// headset's view keeps its IMU rotation but loses position.
-    /// A missing or non-finite value never reaches the model: the device is marked untracked and keeps its last
-    /// position and rotation (identity before the first sample, as signals.md asks).
+    /// The fallback <see cref="IDeviceSource"/>, for projects without the Input System: the headset and both
+    /// controllers read from <see cref="InputDevices"/> at their <see cref="XRNode"/>s (head, left hand, right hand),
+    /// which the XR runtime rebinds when controllers connect, disconnect or swap hands. Poses stay in the tracking
+    /// space the runtime reports them in, the local space of the XR Origin's camera floor offset
+    /// (<see cref="trackingSpace"/>); <see cref="HumanoidDriver.Apply"/> places the body in the world with the same
+    /// transform. <c>UnityEngine.XR</c> has no per-device sample time, so every reading of a frame carries
+    /// the moment it was read, on the clock the Input System also uses (<see cref="Time.realtimeSinceStartupAsDouble"/>).
+    /// The headset's proximity sensor (<see cref="CommonUsages.userPresence"/>) makes a headset taken off an untracked
+    /// head. Allocation-free.
     /// </summary>
-    [AddComponentMenu("EgoMDM/XR Device Source")]
-    [DisallowMultipleComponent]
-    public sealed class XRDeviceSource : MonoBehaviour
+    public sealed class XRInputDevicesSource : IDeviceSource
     {
-        [Tooltip("The XR Origin's tracking space; leave empty when it coincides with world space.")]
-        public Transform trackingSpace;
-
-        readonly DevicePose[] _poses =
+        /// <param name="trackingSpace">The XR Origin's camera floor offset object, the space the readings are in.</param>
+        public XRInputDevicesSource(Transform trackingSpace = null)
         {
-            DevicePose.Missing(0.0), DevicePose.Missing(0.0), DevicePose.Missing(0.0),
-        };
-
-        /// <summary>The latest poses, indexed by <see cref="Device"/>.</summary>
-        public ReadOnlySpan<DevicePose> Poses => _poses;
-
-        public DevicePose this[Device device] => _poses[(int)device];
-
-        /// <summary>Raised after every poll with the three fresh poses, for a tracker that takes samples.</summary>
-        public event Action<XRDeviceSource> Polled;
-
-        void Update()
-        {
-            Poll(Time.unscaledTimeAsDouble);
+            this.trackingSpace = trackingSpace;
         }
 
-        /// <summary>Reads all three devices now and stamps them with <paramref name="timestamp"/> (seconds).</summary>
-        public void Poll(double timestamp)
+        /// <summary>The transform whose local space the readings are in (the XR Origin's camera floor offset); null: world space.</summary>
+        public Transform trackingSpace { get; set; }
+
+        public void Read(Span<DeviceReading> readings)
         {
-            ReadNode(XRNode.Head, timestamp, ref _poses[(int)Device.Head]);
-            ReadNode(XRNode.LeftHand, timestamp, ref _poses[(int)Device.LeftController]);
-            ReadNode(XRNode.RightHand, timestamp, ref _poses[(int)Device.RightController]);
-            Polled?.Invoke(this);
+            double now = Time.realtimeSinceStartupAsDouble;
+            readings[(int)Device.Head] = ReadNode(XRNode.Head, now, true);
+            readings[(int)Device.LeftController] = ReadNode(XRNode.LeftHand, now, false);
+            readings[(int)Device.RightController] = ReadNode(XRNode.RightHand, now, false);
         }
 
-        void ReadNode(XRNode node, double timestamp, ref DevicePose pose)
-        {
-            InputDevice device = InputDevices.GetDeviceAtXRNode(node);
-            if (!Read(device, timestamp, ref pose)) return;
-            if (trackingSpace != null)
-            {
-                pose.position = trackingSpace.TransformPoint(pose.position.ToVector3()).ToVec3();
-                pose.rotation = Quat.NormalizeSafe(trackingSpace.rotation.ToQuat() * pose.rotation);
-            }
-        }
+        static DeviceReading ReadNode(XRNode node, double now, bool isHead) =>
+            Read(InputDevices.GetDeviceAtXRNode(node), now, isHead);
 
         /// <summary>
-        /// Updates <paramref name="pose"/> from one device; returns false (and leaves the pose untracked at its last
-        /// values) when the device is absent. Allocation-free.
+        /// One device's reading in its runtime's tracking space. A device that is not valid reads as disconnected;
+        /// a feature the device lacks reads as not tracked (position, rotation) or as present (userPresence).
         /// </summary>
-        public static bool Read(InputDevice device, double timestamp, ref DevicePose pose)
+        public static DeviceReading Read(InputDevice device, double timestamp, bool isHead)
         {
-            pose.timestamp = timestamp;
-            if (!device.isValid)
+            if (!device.isValid) return DeviceReading.Disconnected(timestamp);
+            bool isTracked = device.TryGetFeatureValue(CommonUsages.isTracked, out bool tracked) && tracked;
+            int state = device.TryGetFeatureValue(CommonUsages.trackingState, out InputTrackingState s) ? (int)s : 0;
+            Vector3 position = Vector3.zero;
+            Quaternion rotation = Quaternion.identity;
+            if (isHead)
             {
-                pose.isTracked = false;
-                return false;
+                if (!device.TryGetFeatureValue(CommonUsages.centerEyePosition, out position))
+                    device.TryGetFeatureValue(CommonUsages.devicePosition, out position);
+                if (!device.TryGetFeatureValue(CommonUsages.centerEyeRotation, out rotation))
+                    device.TryGetFeatureValue(CommonUsages.deviceRotation, out rotation);
+                bool present = !device.TryGetFeatureValue(CommonUsages.userPresence, out bool onHead) || onHead;
+                return XRReadings.Head(true, isTracked, state, present, position.ToVec3(), rotation.ToQuat(), timestamp);
             }
-
-            if (device.TryGetFeatureValue(CommonUsages.deviceRotation, out Quaternion rotation))
-            {
-                Quat q = rotation.ToQuat();
-                if (IsFinite(q) && Quat.Dot(q, q) > 1e-12f) pose.rotation = Quat.NormalizeSafe(q);
-            }
-
-            bool tracked = device.TryGetFeatureValue(CommonUsages.isTracked, out bool isTracked) && isTracked;
-            if (tracked && device.TryGetFeatureValue(CommonUsages.devicePosition, out Vector3 position))
-            {
-                Vec3 p = position.ToVec3();
-                tracked = p.IsFinite;
-                if (tracked) pose.position = p;
-            }
-            else
-            {
-                tracked = false;
-            }
-            pose.isTracked = tracked;
-            return true;
+            // devicePosition/deviceRotation are the grip pose under OpenXR's interaction profiles.
+            device.TryGetFeatureValue(CommonUsages.devicePosition, out position);
+            device.TryGetFeatureValue(CommonUsages.deviceRotation, out rotation);
+            return XRReadings.Device(true, isTracked, state, position.ToVec3(), rotation.ToQuat(), timestamp);
         }
-
-        static bool IsFinite(Quat q) =>
-            float.IsFinite(q.x) && float.IsFinite(q.y) && float.IsFinite(q.z) && float.IsFinite(q.w);
     }
 }
