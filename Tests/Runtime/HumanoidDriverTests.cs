@@ -1,0 +1,96 @@
+using EgoMDM.Core;
+using NUnit.Framework;
+using UnityEngine;
+
+namespace EgoMDM.Tests.Runtime
+{
+    /// <summary>The humanoid driver on the mannequin, in play mode: errors, world placement, allocation.</summary>
+    public class HumanoidDriverTests
+    {
+        GameObject _root;
+
+        [SetUp]
+        public void SetUp() => _root = new GameObject("HumanoidDriverTests");
+
+        [TearDown]
+        public void TearDown() => Object.DestroyImmediate(_root);
+
+        [Test]
+        public void ANullAnimatorIsRefusedWithAClearError()
+        {
+            Assert.IsFalse(HumanoidDriver.TryCreate(null, out HumanoidDriver driver, out string error));
+            Assert.IsNull(driver);
+            StringAssert.Contains("no Animator", error);
+        }
+
+        [Test]
+        public void AnAnimatorWithoutAHumanoidAvatarIsRefusedWithAClearError()
+        {
+            var animator = _root.AddComponent<Animator>();
+            Assert.IsFalse(HumanoidDriver.TryCreate(animator, out HumanoidDriver driver, out string error));
+            Assert.IsNull(driver);
+            StringAssert.Contains("no valid humanoid Avatar", error);
+        }
+
+        [Test]
+        public void AHumanoidThatLostARequiredBoneIsRefusedNamingTheBone()
+        {
+            Animator mannequin = Mannequin.Build(_root.transform, BodyShape.Default);
+            Object.DestroyImmediate(mannequin.GetBoneTransform(HumanBodyBones.LeftLowerArm).gameObject);
+            Assert.IsFalse(HumanoidDriver.TryCreate(mannequin, out HumanoidDriver driver, out string error));
+            Assert.IsNull(driver);
+            StringAssert.Contains("LeftLowerArm", error);
+            StringAssert.Contains("LeftHand", error, "the hand went with its parent");
+        }
+
+        [Test]
+        public void TheRestPoseLandsOnTheJointsInTheTrackingSpacesWorldPlace()
+        {
+            BodyShape shape = BodyShape.Default;
+            Animator mannequin = Mannequin.Build(_root.transform, shape);
+            Assert.IsTrue(HumanoidDriver.TryCreate(mannequin, out HumanoidDriver driver, out string error), error);
+            using (driver)
+            {
+                var space = new GameObject("Tracking Space").transform;
+                space.SetParent(_root.transform, false);
+                space.SetPositionAndRotation(new Vector3(1f, 0.2f, -2f), Quaternion.Euler(0f, 30f, 0f));
+                BodyPose pose = BodyPose.Rest(shape, new Vec3(0.3f, shape.RestPosition(0).y - LowestRestY(shape), 0.5f));
+                foreach (RetargetMode mode in new[] { RetargetMode.ScaleAvatarToUser, RetargetMode.KeepAvatarProportions })
+                {
+                    driver.mode = mode;
+                    driver.Apply(pose, shape, space);
+                    for (int j = 0; j < Skeleton.JointCount; j++)
+                    {
+                        Vector3 expected = space.TransformPoint(pose.Position(j).ToVector3());
+                        Vector3 actual = mannequin.GetBoneTransform(HumanoidBones.Of(j)).position;
+                        Assert.That((actual - expected).magnitude, Is.LessThan(1e-3f), mode + ": " + HumanoidMap.BoneName(j));
+                    }
+                }
+            }
+        }
+
+        [Test]
+        public void ApplyDoesNotAllocate()
+        {
+            BodyShape shape = BodyShape.Default;
+            Animator mannequin = Mannequin.Build(_root.transform, shape);
+            Assert.IsTrue(HumanoidDriver.TryCreate(mannequin, out HumanoidDriver driver, out string error), error);
+            BodyPose pose = BodyPose.Rest(shape, new Vec3(0f, 1f, 0f));
+            driver.Apply(pose, shape, _root.transform);
+            var allocations = new GcAllocations();
+            allocations.Measure(() =>
+            {
+                for (int i = 0; i < 100; i++) driver.Apply(pose, shape, _root.transform);
+            });
+            Assert.AreEqual(0, allocations.Count);
+            driver.Dispose();
+        }
+
+        static float LowestRestY(in BodyShape shape)
+        {
+            float lowest = 0f;
+            for (int j = 0; j < Skeleton.JointCount; j++) lowest = Mathf.Min(lowest, shape.RestPosition(j).y);
+            return lowest;
+        }
+    }
+}
