@@ -128,6 +128,15 @@ namespace EgoMDM.Tests.Runtime
         }
 
         [Test]
+        public void AHeadsetWhosePresenceSensorNeverSaidPresentIsTakenAsWorn()
+        {
+            // A runtime without presence sensing leaves userPresence released: the body must not freeze.
+            var rig = new FakeXRRig(this);
+            rig.Feed(Device.Head, Pose(0f, true, 1.0));
+            Assert.IsTrue(ReadAll(new InputSystemDeviceSource())[(int)Device.Head].isTracked);
+        }
+
+        [Test]
         public void TimestampsAreTheDevicesLastUpdateSoAnUnchangedPoseKeepsItsTime()
         {
             var rig = new FakeXRRig(this);

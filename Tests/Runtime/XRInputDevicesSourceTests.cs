@@ -12,7 +12,8 @@ namespace EgoMDM.Tests.Runtime
         [Test]
         public void AnAbsentDeviceReadsAsDisconnected()
         {
-            DeviceReading r = XRInputDevicesSource.Read(default(InputDevice), 1.25, true);
+            var presence = new XRPresenceSensor();
+            DeviceReading r = XRInputDevicesSource.Read(default(InputDevice), 1.25, true, ref presence);
             Assert.IsFalse(r.connected);
             Assert.IsFalse(r.isTracked);
             Assert.AreEqual(DeviceTrackingFlags.None, r.trackingState);

@@ -19,7 +19,8 @@ namespace EgoMDM
     /// Roles are chosen every frame: the left and right controller by their <c>LeftHand</c>/<c>RightHand</c> usage
     /// (<see cref="XRControllerRoles"/>), so controllers that connect, disconnect or swap hands are followed; the
     /// headset is the most recently updated <see cref="XRHMD"/>. A headset whose proximity sensor (OpenXR's
-    /// <c>userPresence</c>) says it is off the head reads as an untracked head.
+    /// <c>userPresence</c>) says it is off the head reads as an untracked head, once the sensor has proved it works
+    /// (<see cref="XRPresenceSensor"/>).
     /// </para>
     /// <para>
     /// Each reading carries the time its device last updated (<see cref="InputDevice.lastUpdateTime"/>, the Input
@@ -39,6 +40,7 @@ namespace EgoMDM
 
         int _presenceDeviceId = InputDevice.InvalidDeviceId;
         ButtonControl _presence;
+        XRPresenceSensor _presenceSensor;
 
         /// <param name="trackingSpace">The XR Origin's camera floor offset object, the space the readings are in.</param>
         public InputSystemDeviceSource(Transform trackingSpace = null)
@@ -96,16 +98,24 @@ namespace EgoMDM
                 XRReadings.Timestamp(controller.lastUpdateTime, now));
         }
 
-        // OpenXR's HMD layout has a userPresence button (not public on its class, found by name); a headset without
-        // one is taken as worn.
+        // OpenXR's HMD layout has a userPresence button (not public on its class, found by name once per headset);
+        // XRPresenceSensor decides when to believe it.
         bool IsOnHead(XRHMD hmd)
         {
             if (hmd.deviceId != _presenceDeviceId)
             {
                 _presenceDeviceId = hmd.deviceId;
-                _presence = hmd.TryGetChildControl<ButtonControl>("userPresence");
+                _presenceSensor.Reset();
+                try
+                {
+                    _presence = hmd.TryGetChildControl<ButtonControl>("userPresence");
+                }
+                catch (InvalidOperationException)
+                {
+                    _presence = null; // a control of that name that is not a button: no usable sensor
+                }
             }
-            return _presence == null || _presence.isPressed;
+            return _presenceSensor.IsOnHead(_presence != null, _presence != null && _presence.isPressed);
         }
 
         static XRHandUsage HandOf(InputDevice device)

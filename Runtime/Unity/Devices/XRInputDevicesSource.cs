@@ -14,7 +14,7 @@ namespace EgoMDM
     /// transform. <c>UnityEngine.XR</c> has no per-device sample time, so every reading of a frame carries
     /// the moment it was read, on the clock the Input System also uses (<see cref="Time.realtimeSinceStartupAsDouble"/>).
     /// The headset's proximity sensor (<see cref="CommonUsages.userPresence"/>) makes a headset taken off an untracked
-    /// head. Allocation-free.
+    /// head, once the sensor has proved it works (<see cref="XRPresenceSensor"/>). Allocation-free.
     /// </summary>
     public sealed class XRInputDevicesSource : IDeviceSource
     {
@@ -27,22 +27,26 @@ namespace EgoMDM
         /// <summary>The transform whose local space the readings are in (the XR Origin's camera floor offset); null: world space.</summary>
         public Transform trackingSpace { get; set; }
 
+        XRPresenceSensor _presence;
+        bool _hadHead;
+
         public void Read(Span<DeviceReading> readings)
         {
             double now = Time.realtimeSinceStartupAsDouble;
-            readings[(int)Device.Head] = ReadNode(XRNode.Head, now, true);
-            readings[(int)Device.LeftController] = ReadNode(XRNode.LeftHand, now, false);
-            readings[(int)Device.RightController] = ReadNode(XRNode.RightHand, now, false);
+            InputDevice head = InputDevices.GetDeviceAtXRNode(XRNode.Head);
+            if (head.isValid != _hadHead) _presence.Reset();
+            _hadHead = head.isValid;
+            readings[(int)Device.Head] = Read(head, now, true, ref _presence);
+            readings[(int)Device.LeftController] = Read(InputDevices.GetDeviceAtXRNode(XRNode.LeftHand), now, false, ref _presence);
+            readings[(int)Device.RightController] = Read(InputDevices.GetDeviceAtXRNode(XRNode.RightHand), now, false, ref _presence);
         }
-
-        static DeviceReading ReadNode(XRNode node, double now, bool isHead) =>
-            Read(InputDevices.GetDeviceAtXRNode(node), now, isHead);
 
         /// <summary>
         /// One device's reading in its runtime's tracking space. A device that is not valid reads as disconnected;
-        /// a feature the device lacks reads as not tracked (position, rotation) or as present (userPresence).
+        /// a feature the device lacks reads as not tracked (position, rotation). For the head,
+        /// <paramref name="presence"/> decides whether its userPresence feature is believed.
         /// </summary>
-        public static DeviceReading Read(InputDevice device, double timestamp, bool isHead)
+        public static DeviceReading Read(InputDevice device, double timestamp, bool isHead, ref XRPresenceSensor presence)
         {
             if (!device.isValid) return DeviceReading.Disconnected(timestamp);
             bool isTracked = device.TryGetFeatureValue(CommonUsages.isTracked, out bool tracked) && tracked;
@@ -55,7 +59,8 @@ namespace EgoMDM
                     device.TryGetFeatureValue(CommonUsages.devicePosition, out position);
                 if (!device.TryGetFeatureValue(CommonUsages.centerEyeRotation, out rotation))
                     device.TryGetFeatureValue(CommonUsages.deviceRotation, out rotation);
-                bool present = !device.TryGetFeatureValue(CommonUsages.userPresence, out bool onHead) || onHead;
+                bool hasSensor = device.TryGetFeatureValue(CommonUsages.userPresence, out bool onHead);
+                bool present = presence.IsOnHead(hasSensor, onHead);
                 return XRReadings.Head(true, isTracked, state, present, position.ToVec3(), rotation.ToQuat(), timestamp);
             }
             // devicePosition/deviceRotation are the grip pose under OpenXR's interaction profiles.

@@ -128,3 +128,39 @@ namespace EgoMDM.Tests
         }
     }
 }
+
+namespace EgoMDM.Tests
+{
+    public class XRPresenceSensorTests
+    {
+        [Test]
+        public void AHeadsetWithoutASensorIsAlwaysWorn()
+        {
+            var sensor = new XRPresenceSensor();
+            Assert.IsTrue(sensor.IsOnHead(false, false));
+            Assert.IsTrue(sensor.IsOnHead(false, true));
+            Assert.IsFalse(sensor.isTrusted);
+        }
+
+        [Test]
+        public void ASensorThatNeverSaidPresentIsNotBelieved()
+        {
+            var sensor = new XRPresenceSensor();
+            for (int frame = 0; frame < 100; frame++)
+                Assert.IsTrue(sensor.IsOnHead(true, false), "frame " + frame);
+        }
+
+        [Test]
+        public void OnceTrustedTheSensorTellsWhenTheHeadsetIsTakenOffAndPutBackOn()
+        {
+            var sensor = new XRPresenceSensor();
+            Assert.IsTrue(sensor.IsOnHead(true, true));
+            Assert.IsTrue(sensor.isTrusted);
+            Assert.IsFalse(sensor.IsOnHead(true, false), "taken off");
+            Assert.IsFalse(sensor.IsOnHead(true, false), "still off");
+            Assert.IsTrue(sensor.IsOnHead(true, true), "back on");
+            sensor.Reset();
+            Assert.IsTrue(sensor.IsOnHead(true, false), "a new headset is not trusted yet");
+        }
+    }
+}
