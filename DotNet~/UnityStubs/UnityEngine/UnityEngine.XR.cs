@@ -1,8 +1,8 @@
 // Stand-ins for UnityEngine.XR's device API (the XR module), with the overloads XRDeviceSource calls.
 // The API database records names and kinds but not types: field and parameter types here follow the Script
 // Reference pages (e.g. https://docs.unity.com/en-us/engine/6000.5/script-reference/unityengine/xr/commonusages/trackingstate
-// shows trackingState is an InputFeatureUsage<InputTrackingState>, which no TryGetFeatureValue overload takes,
-// so it is not stubbed and not used).
+// shows trackingState is an InputFeatureUsage<InputTrackingState>, read by the InputTrackingState overload of
+// TryGetFeatureValue: CommonUsages.body.cs, InputDevice.body.cs).
 using System;
 
 namespace UnityEngine.XR

@@ -12,9 +12,11 @@ namespace EgoMDM
     /// other layers (fingers, face, eyes) keep animating.
     /// <para>
     /// Call <see cref="Apply"/> after the Animator has evaluated (from <c>LateUpdate</c>), or the Animator overwrites
-    /// the bones. The bones are written on the main thread, parents first: a bone's world rotation depends on its
-    /// parent's, and an <c>IJobParallelForTransform</c> promises no order within one hierarchy; for 22 bones the
-    /// writes cost less than scheduling a job.
+    /// the bones. The pose is only decoded in <c>LateUpdate</c>, after the Animator: an animation job in the
+    /// Animator's graph (Animation Rigging's way) would run before it exists and show it a frame late. The bones are
+    /// written on the main thread, parents first: a bone's world rotation depends on its parent's, and an
+    /// <c>IJobParallelForTransform</c> promises no order within one hierarchy; for 22 bones the writes cost less
+    /// than scheduling a job.
     /// </para>
     /// </summary>
     public sealed class HumanoidDriver : IDisposable
@@ -95,8 +97,10 @@ namespace EgoMDM
 
         /// <summary>
         /// Poses the avatar. <paramref name="pose"/> is in the local space of <paramref name="space"/> (world space when
-        /// null), with the floor at y = 0; <paramref name="user"/> is the user's body. The avatar's root is moved onto
-        /// the floor under the hips and scaled by the retargeting's factor; the hips and the mapped bones are set in
+        /// null), with the floor at y = 0; <paramref name="user"/> is the user's body. The retargeting's bone rotations
+        /// and hips position are taken in that same space. The avatar's root is moved onto the floor under the hips,
+        /// turned like <paramref name="space"/> and scaled by the retargeting's factor (times its own scale at
+        /// creation; a scaled <paramref name="space"/> is not supported); the hips and the mapped bones are set in
         /// world space. Allocation-free; does nothing after <see cref="Dispose"/> or once the avatar is destroyed.
         /// </summary>
         public void Apply(in BodyPose pose, in BodyShape user, Transform space)
