@@ -70,6 +70,28 @@ namespace EgoMDM.Tests.Runtime
         }
 
         [Test]
+        public void ANonFinitePoseLeavesTheAvatarAsItWas()
+        {
+            BodyShape shape = BodyShape.Default;
+            Animator mannequin = Mannequin.Build(_root.transform, shape);
+            Assert.IsTrue(HumanoidDriver.TryCreate(mannequin, out HumanoidDriver driver, out string error), error);
+            using (driver)
+            {
+                driver.Apply(BodyPose.Rest(shape, new Vec3(0f, 1f, 0f)), shape, null);
+                Transform hand = mannequin.GetBoneTransform(HumanBodyBones.LeftHand);
+                Vector3 before = hand.position;
+                BodyPose broken = BodyPose.Rest(shape, new Vec3(float.NaN, 1f, 0f));
+                for (int j = 0; j < Skeleton.JointCount; j++)
+                {
+                    broken.SetPosition(j, new Vec3(float.NaN, float.NaN, float.NaN));
+                    broken.SetGlobalRotation(j, new Quat(float.NaN, 0f, 0f, 1f));
+                }
+                Assert.DoesNotThrow(() => driver.Apply(broken, shape, null));
+                Assert.AreEqual(before, hand.position);
+            }
+        }
+
+        [Test]
         public void ApplyDoesNotAllocate()
         {
             BodyShape shape = BodyShape.Default;

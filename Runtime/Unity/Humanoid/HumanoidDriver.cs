@@ -101,12 +101,15 @@ namespace EgoMDM
         /// and hips position are taken in that same space. The avatar's root is moved onto the floor under the hips,
         /// turned like <paramref name="space"/> and scaled by the retargeting's factor (times its own scale at
         /// creation; a scaled <paramref name="space"/> is not supported); the hips and the mapped bones are set in
-        /// world space. Allocation-free; does nothing after <see cref="Dispose"/> or once the avatar is destroyed.
+        /// world space. A non-finite hips position leaves the avatar as it was, a non-finite bone rotation that bone.
+        /// Allocation-free; does nothing after <see cref="Dispose"/> or once the avatar is destroyed.
         /// </summary>
         public void Apply(in BodyPose pose, in BodyShape user, Transform space)
         {
             if (_disposed || _root == null) return;
             _retarget.Apply(pose, user, mode, _rotations, out Vec3 hips, out float scale);
+            // A non-finite result (a broken pose) would make Unity log an error per bone per frame: hold the last one.
+            if (!hips.IsFinite) return;
             if (!(scale > 0f) || float.IsInfinity(scale)) scale = 1f;
 
             Quaternion spaceRotation = space != null ? space.rotation : Quaternion.identity;
@@ -119,7 +122,7 @@ namespace EgoMDM
             {
                 int j = _order[i];
                 Transform bone = _bones[j];
-                if (bone == null) continue;
+                if (bone == null || !_rotations[j].IsFinite) continue;
                 bone.rotation = spaceRotation * _rotations[j].ToQuaternion();
                 if (j == (int)Joint.Pelvis) bone.position = hipsWorld;
             }
