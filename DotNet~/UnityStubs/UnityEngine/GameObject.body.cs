@@ -12,6 +12,5 @@ namespace UnityEngine
 
         public T GetComponent<T>() => throw new NotSupportedException();
         public T[] GetComponentsInChildren<T>(bool includeInactive) => throw new NotSupportedException();
-        public void SetActive(bool value) => throw new NotSupportedException();
     }
 }
