@@ -184,8 +184,10 @@ namespace EgoMDM
 
         void Update()
         {
+            // The device sources time their readings on the Input System's clock, which runs on realtimeSinceStartup's
+            // timeline; ticking on another clock (unscaled time differs in the editor) would hold every sample back.
             if (m_ManualUpdate || !m_Ready) return;
-            Tick(Time.unscaledTimeAsDouble);
+            Tick(Time.realtimeSinceStartupAsDouble);
         }
 
         void LateUpdate()
