@@ -21,6 +21,11 @@ namespace EgoMDM.Benchmarks
                 QuickMeasure.Run();
                 return 0;
             }
+            if (Array.IndexOf(args, "--session-resync") >= 0)
+            {
+                SessionResyncMeasure.Run();
+                return 0;
+            }
             var config = DefaultConfig.Instance
                 .AddDiagnoser(MemoryDiagnoser.Default)
                 .AddColumn(StatisticColumn.Min, StatisticColumn.Median, StatisticColumn.P95);

@@ -34,6 +34,14 @@ namespace EgoMDM.Core
         public const int RecordTableHeaderSize = 6;
         public const int MaxDevices = 8;
 
+        /// <summary>
+        /// Physical bounds of the values a reader accepts (session-format.md, "Reading and damage"): a record
+        /// beyond them is dropped as damage. Positions per axis in metres (float32 keeps 1 mm there), timestamps
+        /// in seconds either side of zero (about 115 days).
+        /// </summary>
+        public const float MaxAbsPosition = 1e4f;
+        public const double MaxAbsTimestamp = 1e7;
+
         public const int DefaultSamplesPerChunk = 256;
         public const int DefaultFramesPerChunk = 60;
 

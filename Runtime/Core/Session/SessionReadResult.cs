@@ -13,11 +13,15 @@ namespace EgoMDM.Core
         /// <summary>Intact chunks of a type this reader does not know (newer writers); skipped, not damage.</summary>
         public int SkippedUnknownChunks { get; }
 
+        /// <summary>The work the read took (bytes checksummed, chunk checks), for tests and tools.</summary>
+        public SessionReadStatistics Statistics { get; }
+
         public bool IsClean => Damage.Count == 0;
 
         public SessionReadResult(Session session, List<SessionDamage> damage, List<SessionChunkInfo> chunks,
-            ushort minorVersion, int skippedUnknownChunks)
+            ushort minorVersion, int skippedUnknownChunks, SessionReadStatistics statistics = default)
         {
+            Statistics = statistics;
             Session = session;
             Damage = damage;
             Chunks = chunks;

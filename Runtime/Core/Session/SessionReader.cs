@@ -19,6 +19,7 @@ namespace EgoMDM.Core
             var state = new ReadState();
             CheckMagic(data);
             ushort minor = ReadHeader(data, state);
+            var crc = new RangeCrc(data);
             long pos = SessionFormat.HeaderSize;
             long expectedSequence = 0;
             bool afterLoss = false;
@@ -27,11 +28,11 @@ namespace EgoMDM.Core
             {
                 if (state.sawEnd)
                 {
-                    state.Add(SessionDamageKind.TrailingData, pos, data.Length - pos, -1,
-                        $"{data.Length - pos} bytes after the END chunk ignored");
+                    state.AddUntimed(SessionDamageKind.TrailingData, pos, data.Length - pos, -1,
+                        $"{data.Length - pos} bytes after the END chunk ignored", 0, -1, -1);
                     break;
                 }
-                if (TryChunk(data, pos, out uint type, out uint sequence, out int length, out SessionDamageKind failure, out string why))
+                if (TryChunk(data, pos, ref crc, out uint type, out uint sequence, out int length, out SessionDamageKind failure))
                 {
                     // After a lost chunk the next one should carry the lost number + 1; only a larger jump means more loss.
                     bool expected = sequence == expectedSequence || (afterLoss && sequence == expectedSequence + 1);
@@ -46,16 +47,18 @@ namespace EgoMDM.Core
                     continue;
                 }
 
-                long next = FindNextChunk(data, pos + 1);
+                string why = Explain(data, pos, ref crc, failure, type, sequence, length);
+                long next = FindNextChunk(data, pos + 1, ref crc);
                 long lost = (next < 0 ? data.Length : next) - pos;
                 string tail = next < 0 ? $"; nothing readable in the last {lost} bytes" : $"; skipped {lost} bytes, resumed at byte {next}";
-                state.Add(failure, pos, lost, expectedSequence, why + tail);
+                ClaimedContent(data, pos, failure, type, length, out uint claimedType, out long claimedSamples, out long claimedFrames);
+                state.Add(failure, pos, lost, expectedSequence, why + tail, claimedType, claimedSamples, claimedFrames);
                 if (next < 0) break;
                 afterLoss = true;
                 pos = next;
             }
 
-            return state.Finish(data.Length, minor);
+            return state.Finish(data.Length, minor, new SessionReadStatistics(crc.bytesChecksummed, crc.rangeChecks, crc.syncCandidates));
         }
 
         static void CheckMagic(ReadOnlySpan<byte> data)
@@ -70,14 +73,14 @@ namespace EgoMDM.Core
         {
             if (data.Length < SessionFormat.HeaderSize)
             {
-                state.Add(SessionDamageKind.HeaderCorrupt, 0, data.Length, -1,
+                state.AddUntimed(SessionDamageKind.HeaderCorrupt, 0, data.Length, -1,
                     $"file header cut off after {data.Length} of {SessionFormat.HeaderSize} bytes; version 1.0 assumed");
                 return 0;
             }
             ushort major = LittleEndian.ReadU16(data, 8), minor = LittleEndian.ReadU16(data, 10);
             if (Crc32.Compute(data.Slice(0, 12)) != LittleEndian.ReadU32(data, 12))
             {
-                state.Add(SessionDamageKind.HeaderCorrupt, 0, SessionFormat.HeaderSize, -1,
+                state.AddUntimed(SessionDamageKind.HeaderCorrupt, 0, SessionFormat.HeaderSize, -1,
                     $"file header CRC wrong (version field reads {major}.{minor}); version 1.0 assumed");
                 return 0;
             }
@@ -87,57 +90,75 @@ namespace EgoMDM.Core
             return minor;
         }
 
-        /// <summary>Validates the chunk at <paramref name="pos"/>: framing, length bound, file end, CRC.</summary>
-        static bool TryChunk(ReadOnlySpan<byte> data, long pos, out uint type, out uint sequence, out int length,
-            out SessionDamageKind failure, out string why)
+        /// <summary>
+        /// Validates the chunk at <paramref name="pos"/>: framing, length bound, file end, CRC. Builds no message
+        /// (resynchronisation tries it at every sync marker); <see cref="Explain"/> says why it failed.
+        /// </summary>
+        static bool TryChunk(ReadOnlySpan<byte> data, long pos, ref RangeCrc crc, out uint type, out uint sequence, out int length,
+            out SessionDamageKind failure)
         {
             type = 0; sequence = 0; length = 0;
             failure = SessionDamageKind.TruncatedChunk;
             long available = data.Length - pos;
-            int syncBytes = (int)Math.Min(4, available);
-            Span<byte> sync = stackalloc byte[4];
-            LittleEndian.WriteU32(sync, 0, SessionFormat.ChunkSync);
-            if (!data.Slice((int)pos, syncBytes).SequenceEqual(sync.Slice(0, syncBytes)))
+            int p = (int)pos;
+            if (available >= 4 ? LittleEndian.ReadU32(data, p) != SessionFormat.ChunkSync : !IsSyncPrefix(data.Slice(p)))
             {
                 failure = SessionDamageKind.BadSync;
-                why = "no chunk sync marker \"CHNK\" where a chunk should start";
                 return false;
             }
-            if (available < SessionFormat.ChunkHeaderSize)
-            {
-                why = $"file ends inside a chunk header ({available} of {SessionFormat.ChunkHeaderSize} bytes)";
-                return false;
-            }
-            int p = (int)pos;
+            if (available < SessionFormat.ChunkHeaderSize) return false;
             type = LittleEndian.ReadU32(data, p + 4);
             sequence = LittleEndian.ReadU32(data, p + 8);
             uint rawLength = LittleEndian.ReadU32(data, p + 12);
             if (rawLength > SessionFormat.MaxPayloadLength)
             {
                 failure = SessionDamageKind.BadLength;
-                why = $"payload length {rawLength} over the limit of {SessionFormat.MaxPayloadLength}";
                 return false;
             }
             length = (int)rawLength;
-            if (available < SessionFormat.ChunkOverhead + (long)length)
-            {
-                why = $"file ends inside chunk {SessionFormat.TypeName(type)} #{sequence} ({available} of {SessionFormat.ChunkOverhead + length} bytes present)";
-                return false;
-            }
+            if (available < SessionFormat.ChunkOverhead + (long)length) return false;
             uint stored = LittleEndian.ReadU32(data, p + SessionFormat.ChunkHeaderSize + length);
-            uint actual = Crc32.Compute(data.Slice(p + 4, SessionFormat.ChunkHeaderSize - 4 + length));
-            if (stored != actual)
+            // From prefix checksums, not from the payload: a file of fake headers each claiming megabytes must
+            // cost the same per header as a file of real chunks (session-format.md, "Reading and damage").
+            if (stored != crc.Compute(p + 4, p + SessionFormat.ChunkHeaderSize + length))
             {
                 failure = SessionDamageKind.CrcMismatch;
-                why = $"CRC mismatch in chunk {SessionFormat.TypeName(type)} #{sequence} (stored 0x{stored:X8}, computed 0x{actual:X8})";
                 return false;
             }
-            why = null;
             return true;
         }
 
+        static bool IsSyncPrefix(ReadOnlySpan<byte> bytes)
+        {
+            for (int i = 0; i < bytes.Length; i++)
+                if (bytes[i] != (byte)(SessionFormat.ChunkSync >> (8 * i))) return false;
+            return true;
+        }
+
+        /// <summary>Why <see cref="TryChunk"/> refused the chunk at <paramref name="pos"/>, in words.</summary>
+        static string Explain(ReadOnlySpan<byte> data, long pos, ref RangeCrc crc, SessionDamageKind failure, uint type, uint sequence, int length)
+        {
+            long available = data.Length - pos;
+            int p = (int)pos;
+            switch (failure)
+            {
+                case SessionDamageKind.BadSync:
+                    return "no chunk sync marker \"CHNK\" where a chunk should start";
+                case SessionDamageKind.BadLength:
+                    return $"payload length {LittleEndian.ReadU32(data, p + 12)} over the limit of {SessionFormat.MaxPayloadLength}";
+                case SessionDamageKind.CrcMismatch:
+                    uint stored = LittleEndian.ReadU32(data, p + SessionFormat.ChunkHeaderSize + length);
+                    uint actual = crc.Compute(p + 4, p + SessionFormat.ChunkHeaderSize + length);
+                    return $"CRC mismatch in chunk {SessionFormat.TypeName(type)} #{sequence} (stored 0x{stored:X8}, computed 0x{actual:X8})";
+                default:
+                    return available < SessionFormat.ChunkHeaderSize
+                        ? $"file ends inside a chunk header ({available} of {SessionFormat.ChunkHeaderSize} bytes)"
+                        : $"file ends inside chunk {SessionFormat.TypeName(type)} #{sequence} ({available} of {SessionFormat.ChunkOverhead + length} bytes present)";
+            }
+        }
+
         /// <summary>Offset of the next intact chunk at or after <paramref name="from"/>, or -1.</summary>
-        static long FindNextChunk(ReadOnlySpan<byte> data, long from)
+        static long FindNextChunk(ReadOnlySpan<byte> data, long from, ref RangeCrc crc)
         {
             Span<byte> sync = stackalloc byte[4];
             LittleEndian.WriteU32(sync, 0, SessionFormat.ChunkSync);
@@ -147,26 +168,110 @@ namespace EgoMDM.Core
                 int hit = data.Slice((int)at).IndexOf(sync);
                 if (hit < 0) return -1;
                 at += hit;
-                if (TryChunk(data, at, out _, out _, out _, out _, out _)) return at;
+                crc.syncCandidates++;
+                if (TryChunk(data, at, ref crc, out _, out _, out _, out _)) return at;
                 at++;
             }
             return -1;
         }
 
+        /// <summary>
+        /// What a failed chunk's header says it held, for the damage report: its type when it names a known one,
+        /// and its record count when the record table at the start of its payload agrees with its length.
+        /// Nothing of it was read into the session; the counts are the writer's claim.
+        /// </summary>
+        static void ClaimedContent(ReadOnlySpan<byte> data, long pos, SessionDamageKind failure, uint type, int length,
+            out uint claimedType, out long samples, out long frames)
+        {
+            claimedType = 0; samples = -1; frames = -1;
+            if (failure == SessionDamageKind.BadSync || data.Length - pos < SessionFormat.ChunkHeaderSize) return;
+            switch (type)
+            {
+                case SessionFormat.TypeMeta:
+                case SessionFormat.TypeEnd:
+                    claimedType = type; samples = 0; frames = 0;
+                    return;
+                case SessionFormat.TypeDevices:
+                case SessionFormat.TypeBody:
+                    claimedType = type;
+                    break;
+                default:
+                    return;
+            }
+            if (failure == SessionDamageKind.BadLength) return;
+            int at = (int)pos + SessionFormat.ChunkHeaderSize;
+            if (data.Length - at < SessionFormat.RecordTableHeaderSize) return;
+            uint n = LittleEndian.ReadU32(data, at);
+            int size = LittleEndian.ReadU16(data, at + 4);
+            int minSize = type == SessionFormat.TypeDevices ? SessionFormat.SampleRecordSize : SessionFormat.BodyRecordSize;
+            if (size < minSize || SessionFormat.RecordTableHeaderSize + (long)n * size != length) return;
+            if (type == SessionFormat.TypeDevices) { samples = n; frames = 0; }
+            else { samples = 0; frames = n; }
+        }
+
+        /// <summary>
+        /// CRC-32 of any byte range of the file from checksums of its prefixes: one pass over the file (on demand,
+        /// as far as the furthest range asked for) leaves the running state every <see cref="Stride"/> bytes, and a
+        /// range then costs two short walks from the nearest marks and one <see cref="Crc32.Combine"/>. So
+        /// checking a chunk costs the same whatever length its header claims, and resynchronising over any
+        /// number of fake headers stays linear in the file size.
+        /// </summary>
+        ref struct RangeCrc
+        {
+            const int StrideBits = 3, Stride = 1 << StrideBits;
+            readonly ReadOnlySpan<byte> _data;
+            readonly uint[] _marks;  // running state after k * Stride bytes
+            int _marked;
+            public long bytesChecksummed, rangeChecks, syncCandidates;
+
+            public RangeCrc(ReadOnlySpan<byte> data)
+            {
+                _data = data;
+                _marks = new uint[(data.Length >> StrideBits) + 1];
+                _marks[0] = Crc32.Start;
+                _marked = 1;
+                bytesChecksummed = 0; rangeChecks = 0; syncCandidates = 0;
+            }
+
+            /// <summary>CRC-32 of bytes [start, end).</summary>
+            public uint Compute(int start, int end)
+            {
+                rangeChecks++;
+                uint before = Crc32.Finish(StateAt(start)), upTo = Crc32.Finish(StateAt(end));
+                // crc(0..end) = Combine(crc(0..start), crc(start..end), end - start), solved for the last term.
+                return upTo ^ Crc32.MultiplyModP(Crc32.PowerOfX8(end - start), before);
+            }
+
+            uint StateAt(int pos)
+            {
+                int mark = pos >> StrideBits;
+                while (_marked <= mark)
+                {
+                    _marks[_marked] = Crc32.Append(_marks[_marked - 1], _data.Slice((_marked - 1) << StrideBits, Stride));
+                    bytesChecksummed += Stride;
+                    _marked++;
+                }
+                int from = mark << StrideBits;
+                bytesChecksummed += pos - from;
+                return Crc32.Append(_marks[mark], _data.Slice(from, pos - from));
+            }
+        }
+
         static bool Dispatch(ReadOnlySpan<byte> payload, uint type, uint sequence, long pos, ReadState state)
         {
+            long chunkBytes = SessionFormat.ChunkOverhead + payload.Length;
             switch (type)
             {
                 case SessionFormat.TypeMeta:
                     if (state.metadata != null)
                     {
-                        state.Add(SessionDamageKind.UnexpectedChunk, pos, SessionFormat.ChunkOverhead + payload.Length, sequence,
-                            "a second META chunk; the first one is kept");
+                        state.AddUntimed(SessionDamageKind.UnexpectedChunk, pos, chunkBytes, sequence,
+                            "a second META chunk; the first one is kept", type);
                         return false;
                     }
                     if (!TryDecodeMetadata(payload, out SessionMetadata meta, out string why))
                     {
-                        state.Add(SessionDamageKind.MalformedPayload, pos, SessionFormat.ChunkOverhead + payload.Length, sequence, "META: " + why);
+                        state.AddUntimed(SessionDamageKind.MalformedPayload, pos, chunkBytes, sequence, "META: " + why, type);
                         return false;
                     }
                     state.metadata = meta;
@@ -178,8 +283,8 @@ namespace EgoMDM.Core
                 case SessionFormat.TypeEnd:
                     if (payload.Length < 8)
                     {
-                        state.Add(SessionDamageKind.MalformedPayload, pos, SessionFormat.ChunkOverhead + payload.Length, sequence,
-                            $"END payload has {payload.Length} bytes, needs 8");
+                        state.AddUntimed(SessionDamageKind.MalformedPayload, pos, chunkBytes, sequence,
+                            $"END payload has {payload.Length} bytes, needs 8", type);
                         state.sawEnd = true;
                         return false;
                     }
@@ -220,12 +325,18 @@ namespace EgoMDM.Core
             return true;
         }
 
+        static bool InBounds(double t) => t >= -SessionFormat.MaxAbsTimestamp && t <= SessionFormat.MaxAbsTimestamp;
+
+        static bool InBounds(Vec3 p) =>
+            Math.Abs(p.x) <= SessionFormat.MaxAbsPosition && Math.Abs(p.y) <= SessionFormat.MaxAbsPosition
+            && Math.Abs(p.z) <= SessionFormat.MaxAbsPosition;
+
         static bool ReadSamples(ReadOnlySpan<byte> payload, uint sequence, long pos, ReadState state)
         {
             long chunkBytes = SessionFormat.ChunkOverhead + payload.Length;
             if (!TryRecordTable(payload, SessionFormat.SampleRecordSize, out int n, out int size, out string why))
             {
-                state.Add(SessionDamageKind.MalformedPayload, pos, chunkBytes, sequence, "DEVS: " + why);
+                state.Add(SessionDamageKind.MalformedPayload, pos, chunkBytes, sequence, "DEVS: " + why, SessionFormat.TypeDevices);
                 return false;
             }
             int deviceLimit = state.metadata != null ? state.metadata.devices.Count : SessionFormat.MaxDevices;
@@ -235,11 +346,12 @@ namespace EgoMDM.Core
                 if (device >= deviceLimit)
                 {
                     state.Add(SessionDamageKind.MalformedPayload, pos, chunkBytes, sequence,
-                        $"DEVS: record {i} names device {device}, the session has {deviceLimit}");
+                        $"DEVS: record {i} names device {device}, the session has {deviceLimit}", SessionFormat.TypeDevices, n, 0);
                     return false;
                 }
             }
-            int dropped = 0, repaired = 0;
+            int dropped = 0, repaired = 0, outOfBounds = 0;
+            int firstSample = state.samples.Count;
             for (int i = 0; i < n; i++)
             {
                 int at = SessionFormat.RecordTableHeaderSize + i * size;
@@ -249,6 +361,8 @@ namespace EgoMDM.Core
                     (payload[at + 1] & 1) != 0,
                     LittleEndian.ReadF64(payload, at + 2));
                 if (double.IsNaN(pose.timestamp) || double.IsInfinity(pose.timestamp)) { dropped++; continue; }
+                // Finite but impossible (a stray exponent): no headset is 10 km away or 4 months into a session.
+                if (!InBounds(pose.timestamp) || (pose.position.IsFinite && !InBounds(pose.position))) { outOfBounds++; continue; }
                 bool bad = false;
                 if (!pose.position.IsFinite) { pose.position = Vec3.Zero; pose.isTracked = false; bad = true; }
                 if (!pose.rotation.IsFinite) { pose.rotation = Quat.Identity; bad = true; }
@@ -258,9 +372,11 @@ namespace EgoMDM.Core
                 state.samples.Add(new DeviceSample(device, pose));
             }
             state.recordedSamples += n;
-            if (dropped + repaired > 0)
-                state.Add(SessionDamageKind.InvalidValues, pos, chunkBytes, sequence,
-                    $"DEVS: {dropped} samples with a non-finite timestamp dropped, {repaired} with non-finite position or rotation repaired");
+            if (dropped + repaired + outOfBounds > 0)
+                state.AddAround(SessionDamageKind.InvalidValues, pos, chunkBytes, sequence,
+                    $"DEVS: {dropped} samples with a non-finite timestamp dropped, {repaired} with non-finite position or rotation repaired"
+                    + (outOfBounds > 0 ? $", {outOfBounds} with a timestamp or position out of bounds dropped" : ""),
+                    SessionFormat.TypeDevices, dropped + outOfBounds, 0, firstSample, state.frameTimes.Count);
             return true;
         }
 
@@ -269,10 +385,11 @@ namespace EgoMDM.Core
             long chunkBytes = SessionFormat.ChunkOverhead + payload.Length;
             if (!TryRecordTable(payload, SessionFormat.BodyRecordSize, out int n, out int size, out string why))
             {
-                state.Add(SessionDamageKind.MalformedPayload, pos, chunkBytes, sequence, "BODY: " + why);
+                state.Add(SessionDamageKind.MalformedPayload, pos, chunkBytes, sequence, "BODY: " + why, SessionFormat.TypeBody);
                 return false;
             }
-            int dropped = 0;
+            int dropped = 0, outOfBounds = 0;
+            int firstFrame = state.frameTimes.Count;
             const int J = SessionFormat.JointCount;
             Span<Vec3> joints = stackalloc Vec3[J];
             Span<Quat> rotations = stackalloc Quat[J];
@@ -282,17 +399,27 @@ namespace EgoMDM.Core
                 double t = LittleEndian.ReadF64(payload, at);
                 Vec3 root = LittleEndian.ReadVec3(payload, at + 8);
                 bool ok = !double.IsNaN(t) && !double.IsInfinity(t) && root.IsFinite;
+                bool inBounds = InBounds(t) && InBounds(root);
                 int p = at + 20;
-                for (int j = 0; j < J; j++, p += 12) { joints[j] = LittleEndian.ReadVec3(payload, p); ok &= joints[j].IsFinite; }
+                for (int j = 0; j < J; j++, p += 12)
+                {
+                    joints[j] = LittleEndian.ReadVec3(payload, p);
+                    ok &= joints[j].IsFinite;
+                    inBounds &= InBounds(joints[j]);
+                }
                 for (int j = 0; j < J; j++, p += 16) { rotations[j] = LittleEndian.ReadQuat(payload, p); ok &= rotations[j].IsFinite; }
                 if (!ok) { dropped++; continue; }
+                if (!inBounds) { outOfBounds++; continue; }
                 state.frameTimes.Add(t);
                 state.roots.Add(root);
                 for (int j = 0; j < J; j++) { state.joints.Add(joints[j]); state.rotations.Add(rotations[j]); }
             }
             state.recordedFrames += n;
-            if (dropped > 0)
-                state.Add(SessionDamageKind.InvalidValues, pos, chunkBytes, sequence, $"BODY: {dropped} frames with non-finite values dropped");
+            if (dropped + outOfBounds > 0)
+                state.AddAround(SessionDamageKind.InvalidValues, pos, chunkBytes, sequence,
+                    $"BODY: {dropped} frames with non-finite values dropped"
+                    + (outOfBounds > 0 ? $", {outOfBounds} with a timestamp or position out of bounds dropped" : ""),
+                    SessionFormat.TypeBody, 0, dropped + outOfBounds, state.samples.Count, firstFrame);
             return true;
         }
 
@@ -398,27 +525,84 @@ namespace EgoMDM.Core
             public long endOffset;
             public int skippedUnknown;
 
-            public void Add(SessionDamageKind kind, long offset, long length, long sequence, string message) =>
-                damage.Add(new SessionDamage(kind, offset, length, sequence, message));
+            // Per finding: the recovered samples and frames before it, to date the loss once everything is read.
+            readonly List<Anchor> anchors = new List<Anchor>();
 
-            public SessionReadResult Finish(long fileLength, ushort minor)
+            struct Anchor { public int samplesBefore, framesBefore, samplesAfter, framesAfter; public bool timed; }
+
+            /// <summary>A loss between what was recovered so far and what follows.</summary>
+            public void Add(SessionDamageKind kind, long offset, long length, long sequence, string message,
+                uint chunkType = 0, long lostSamples = -1, long lostFrames = -1) =>
+                AddAround(kind, offset, length, sequence, message, chunkType, lostSamples, lostFrames, samples.Count, frameTimes.Count);
+
+            /// <summary>A loss inside a chunk whose good records, recovered from the given counts on, were kept.</summary>
+            public void AddAround(SessionDamageKind kind, long offset, long length, long sequence, string message,
+                uint chunkType, long lostSamples, long lostFrames, int samplesBefore, int framesBefore)
+            {
+                damage.Add(new SessionDamage(kind, offset, length, sequence, message, chunkType, lostSamples, lostFrames, double.NaN, double.NaN));
+                anchors.Add(new Anchor
+                {
+                    samplesBefore = samplesBefore, framesBefore = framesBefore,
+                    samplesAfter = samples.Count, framesAfter = frameTimes.Count, timed = true,
+                });
+            }
+
+            /// <summary>A finding that loses no timed data (a header, metadata, totals).</summary>
+            public void AddUntimed(SessionDamageKind kind, long offset, long length, long sequence, string message,
+                uint chunkType = 0, long lostSamples = 0, long lostFrames = 0)
+            {
+                damage.Add(new SessionDamage(kind, offset, length, sequence, message, chunkType, lostSamples, lostFrames, double.NaN, double.NaN));
+                anchors.Add(default);
+            }
+
+            /// <summary>
+            /// The time range of each loss: from the last recovered timestamp before it to the first after it, in
+            /// the body frames for a BODY chunk, in the device samples otherwise; NaN at an end of the recording.
+            /// </summary>
+            void DateLosses()
+            {
+                for (int i = 0; i < damage.Count; i++)
+                {
+                    Anchor a = anchors[i];
+                    if (!a.timed) continue;
+                    SessionDamage d = damage[i];
+                    double from = double.NaN, to = double.NaN;
+                    bool body = d.ChunkType == SessionFormat.TypeBody || (samples.Count == 0 && frameTimes.Count > 0);
+                    if (body)
+                    {
+                        if (a.framesBefore > 0) from = frameTimes[a.framesBefore - 1];
+                        if (a.framesAfter < frameTimes.Count) to = frameTimes[a.framesAfter];
+                    }
+                    else
+                    {
+                        if (a.samplesBefore > 0) from = samples[a.samplesBefore - 1].pose.timestamp;
+                        if (a.samplesAfter < samples.Count) to = samples[a.samplesAfter].pose.timestamp;
+                    }
+                    damage[i] = new SessionDamage(d.Kind, d.Offset, d.Length, d.Sequence, d.Message, d.ChunkType,
+                        d.LostSamples, d.LostFrames, from, to);
+                }
+            }
+
+            public SessionReadResult Finish(long fileLength, ushort minor, SessionReadStatistics statistics)
             {
                 if (metadata == null)
                 {
                     metadata = SessionMetadata.ForHeadAndControllers(0f);
                     for (int d = 3; d <= maxDevice; d++) metadata.devices.Add(new SessionDeviceInfo("device" + d, 0f));
-                    Add(SessionDamageKind.MissingMetadata, SessionFormat.HeaderSize, 0, 0,
+                    AddUntimed(SessionDamageKind.MissingMetadata, SessionFormat.HeaderSize, 0, 0,
                         "no intact META chunk; defaults used (head, left, right; unknown rates, height and body shape)");
                 }
                 if (!sawEnd)
                     Add(SessionDamageKind.MissingEnd, fileLength, 0, -1, "no END chunk: the recording was not closed");
                 else if (endSamples != recordedSamples || endFrames != recordedFrames)
-                    Add(SessionDamageKind.CountMismatch, endOffset, 0, endSequence,
-                        $"END counts {endSamples} samples and {endFrames} frames, {recordedSamples} and {recordedFrames} were found");
+                    AddUntimed(SessionDamageKind.CountMismatch, endOffset, 0, endSequence,
+                        $"END counts {endSamples} samples and {endFrames} frames, {recordedSamples} and {recordedFrames} were found",
+                        SessionFormat.TypeEnd, Math.Max(0, endSamples - recordedSamples), Math.Max(0, endFrames - recordedFrames));
+                DateLosses();
 
                 var session = new Session { metadata = metadata, samples = samples.ToArray() };
                 session.SetGroundTruth(frameTimes, roots, joints, rotations);
-                return new SessionReadResult(session, damage, chunks, minor, skippedUnknown);
+                return new SessionReadResult(session, damage, chunks, minor, skippedUnknown, statistics);
             }
         }
     }
