@@ -203,5 +203,81 @@ namespace EgoMDM.Tests
             Assert.AreEqual(3, r.Damage[0].Sequence);
             StringAssert.Contains("2..2 lost", r.Damage[0].Message);
         }
+
+        [Test]
+        public void OutOfBoundsValuesAreDroppedAndCounted()
+        {
+            Session s = SessionTestData.GoldenSession(10, 3);
+            s.samples[1].pose.position = new Vec3(0, 1e30f, 0);
+            s.samples[2].pose.position = new Vec3(-1.5e4f, 0, 0);
+            s.samples[3].pose.timestamp = 1e8;
+            s.samples[5].pose.timestamp = -2e7;
+            // On the bounds themselves: kept.
+            s.samples[6].pose.position = new Vec3(SessionFormat.MaxAbsPosition, -SessionFormat.MaxAbsPosition, 0);
+            s.samples[7].pose.timestamp = SessionFormat.MaxAbsTimestamp;
+            s.jointPositions[22 + 5] = new Vec3(0, 0, 2e4f);
+            s.frameTimes[2] = -1e9;
+            SessionReadResult r = SessionReader.Read(SessionWriter.ToBytes(s, 4, 2));
+            CollectionAssert.AreEqual(new[] { SessionDamageKind.InvalidValues, SessionDamageKind.InvalidValues,
+                SessionDamageKind.InvalidValues, SessionDamageKind.InvalidValues }, Kinds(r), string.Join("; ", r.Damage));
+            long samplesLost = 0, framesLost = 0;
+            foreach (SessionDamage d in r.Damage)
+            {
+                StringAssert.Contains("out of bounds dropped", d.Message);
+                samplesLost += d.LostSamples;
+                framesLost += d.LostFrames;
+            }
+            Assert.AreEqual(4, samplesLost);
+            Assert.AreEqual(2, framesLost);
+            int[] kept = { 0, 4, 6, 7, 8, 9 };
+            Assert.AreEqual(kept.Length, r.Session.samples.Length);
+            for (int k = 0; k < kept.Length; k++) SessionAssert.SampleEqual(s.samples[kept[k]], r.Session.samples[k], "sample " + kept[k]);
+            Assert.AreEqual(1, r.Session.FrameCount);
+            Assert.AreEqual(s.frameTimes[0], r.Session.frameTimes[0]);
+        }
+
+        [Test]
+        public void FindingsSayWhatWasLostAndWhen()
+        {
+            byte[] b = Clean(out SessionReadResult clean);
+            SessionChunkInfo devs = clean.Chunks[2];  // DEVS #2: samples 4..7
+            b[devs.Offset + 16 + 6 + 40] ^= 0x10;
+            SessionReadResult r = SessionReader.Read(b);
+            SessionDamage crc = r.Damage[0];
+            Assert.AreEqual(SessionDamageKind.CrcMismatch, crc.Kind);
+            Assert.AreEqual(SessionFormat.TypeDevices, crc.ChunkType);
+            Assert.AreEqual(4, crc.LostSamples);
+            Assert.AreEqual(0, crc.LostFrames);
+            Assert.AreEqual(SessionTestData.Sample(3).pose.timestamp, crc.LostFrom, "last sample before the loss");
+            Assert.AreEqual(SessionTestData.Sample(8).pose.timestamp, crc.LostTo, "first sample after it");
+            SessionDamage counts = r.Damage[1];
+            Assert.AreEqual(SessionDamageKind.CountMismatch, counts.Kind);
+            Assert.AreEqual(4, counts.LostSamples);
+            Assert.AreEqual(0, counts.LostFrames);
+            Assert.IsTrue(double.IsNaN(counts.LostFrom));
+
+            // A crash inside the second BODY chunk (frame 2): one frame, after the frame at 1/60 s, nothing after.
+            SessionChunkInfo body = clean.Chunks[5];
+            SessionReadResult cut = SessionReader.Read(Slice(b, (int)body.Offset + 100));
+            SessionDamage t = cut.Damage[cut.Damage.Count - 2];
+            Assert.AreEqual(SessionDamageKind.TruncatedChunk, t.Kind);
+            Assert.AreEqual(SessionFormat.TypeBody, t.ChunkType);
+            Assert.AreEqual(1, t.LostFrames);
+            Assert.AreEqual(SessionTestData.FrameTime(1), t.LostFrom);
+            Assert.IsTrue(double.IsNaN(t.LostTo));
+            SessionDamage end = cut.Damage[cut.Damage.Count - 1];
+            Assert.AreEqual(SessionDamageKind.MissingEnd, end.Kind);
+            Assert.AreEqual(SessionTestData.Sample(9).pose.timestamp, end.LostFrom, "the recording is known up to its last sample");
+
+            // Garbage where a chunk should start: nothing is known of what it replaced.
+            byte[] fresh = Clean(out _);
+            fresh[clean.Chunks[1].Offset] ^= 0xFF;  // DEVS #1, samples 0..3
+            SessionReadResult g = SessionReader.Read(fresh);
+            Assert.AreEqual(SessionDamageKind.BadSync, g.Damage[0].Kind);
+            Assert.AreEqual(0u, g.Damage[0].ChunkType);
+            Assert.AreEqual(-1, g.Damage[0].LostSamples);
+            Assert.IsTrue(double.IsNaN(g.Damage[0].LostFrom), "nothing recovered before it");
+            Assert.AreEqual(SessionTestData.Sample(4).pose.timestamp, g.Damage[0].LostTo);
+        }
     }
 }
