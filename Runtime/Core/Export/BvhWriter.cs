@@ -73,12 +73,34 @@ namespace EgoMDM.Core
             return sw.ToString();
         }
 
+        /// <summary>
+        /// Writes the file whole or not at all (<see cref="AtomicFile"/>): a process killed while writing leaves the
+        /// previous file as it was, never a fragment.
+        /// </summary>
         public static void WriteFile(string path, in BodyShape shape, ReadOnlySpan<Vec3> rootPositions,
             ReadOnlySpan<Quat> localRotations, float fps = DefaultFps)
         {
-            using (var sw = new StreamWriter(path, false, new UTF8Encoding(false)) { NewLine = "\n" })
-                Write(sw, shape, rootPositions, localRotations, fps);
+            using (AtomicFile file = AtomicFile.Create(path))
+            {
+                using (var sw = OpenText(file))
+                    Write(sw, shape, rootPositions, localRotations, fps);
+                file.Commit();
+            }
         }
+
+        /// <summary>The ground truth of a recorded session (<see cref="WriteGroundTruth(TextWriter, Session)"/>), whole or not at all.</summary>
+        public static void WriteGroundTruthFile(string path, Session session)
+        {
+            using (AtomicFile file = AtomicFile.Create(path))
+            {
+                using (var sw = OpenText(file))
+                    WriteGroundTruth(sw, session);
+                file.Commit();
+            }
+        }
+
+        static StreamWriter OpenText(AtomicFile file) =>
+            new StreamWriter(file.Stream, new UTF8Encoding(false), 1 << 16, leaveOpen: true) { NewLine = "\n" };
 
         /// <summary>
         /// The ground truth of a recorded session, on the session's body (the default body when it has none).

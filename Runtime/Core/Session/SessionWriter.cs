@@ -92,13 +92,27 @@ namespace EgoMDM.Core
             return true;
         }
 
-        /// <summary>Writes the pending samples, then the pending frames, as chunks, and flushes the stream.</summary>
-        public void Flush()
+        /// <summary>Writes the pending samples, then the pending frames, as chunks (each handed to the OS at once).</summary>
+        public void Flush() => Flush(false);
+
+        /// <summary>
+        /// As <see cref="Flush()"/>; with <paramref name="toDisk"/> the chunks are also forced to the storage device
+        /// (<c>FileStream.Flush(true)</c>), so they survive a power cut or an OS crash, not only the app's death.
+        /// That costs a device round trip (milliseconds): a recorder calls it now and then (say once a second), not
+        /// every frame.
+        /// </summary>
+        public void Flush(bool toDisk)
         {
             if (_finished) return;
             EmitSamples();
             EmitFrames();
-            _stream.Flush();
+            FlushStream(toDisk);
+        }
+
+        void FlushStream(bool toDisk)
+        {
+            if (toDisk && _stream is FileStream file) file.Flush(true);
+            else _stream.Flush();
         }
 
         /// <summary>Flushes and writes the END chunk; later appends are refused. Idempotent.</summary>
@@ -111,7 +125,7 @@ namespace EgoMDM.Core
             LittleEndian.WriteU32(end, 0, (uint)_totalSamples);
             LittleEndian.WriteU32(end, 4, (uint)_totalFrames);
             WriteChunk(SessionFormat.TypeEnd, end, end.Length);
-            _stream.Flush();
+            FlushStream(true);
             _finished = true;
         }
 
@@ -170,6 +184,9 @@ namespace EgoMDM.Core
             int crcAt = SessionFormat.ChunkHeaderSize + payloadLength;
             LittleEndian.WriteU32(buffer, crcAt, Crc32.Compute(new ReadOnlySpan<byte>(buffer, 4, crcAt - 4)));
             _stream.Write(buffer, 0, crcAt + 4);
+            // Out of the stream's buffer to the OS: a killed app then loses only chunks not yet written, as the
+            // format promises, not the last few kilobytes of complete chunks.
+            _stream.Flush();
         }
 
         static byte[] EncodeMetadata(SessionMetadata m)
@@ -246,11 +263,39 @@ namespace EgoMDM.Core
             return ms.ToArray();
         }
 
+        /// <summary>
+        /// A whole session to a file, replacing it whole or not at all (<see cref="AtomicFile"/>): a process killed
+        /// while writing leaves the previous file as it was.
+        /// </summary>
         public static void WriteFile(string path, Session session,
             int samplesPerChunk = SessionFormat.DefaultSamplesPerChunk, int framesPerChunk = SessionFormat.DefaultFramesPerChunk)
         {
-            using (var fs = new FileStream(path, FileMode.Create, FileAccess.Write))
-                Write(fs, session, samplesPerChunk, framesPerChunk);
+            using (AtomicFile file = AtomicFile.Create(path))
+            {
+                Write(file.Stream, session, samplesPerChunk, framesPerChunk);
+                file.Commit();
+            }
+        }
+
+        /// <summary>
+        /// Starts a live recording in a new file (a recorder's writer): chunks reach the OS as they are written, so
+        /// a crash keeps every complete chunk. Refuses (IOException) a path that exists: a new recording never
+        /// replaces an old one.
+        /// </summary>
+        public static SessionWriter CreateFile(string path, SessionMetadata metadata,
+            int samplesPerChunk = SessionFormat.DefaultSamplesPerChunk, int framesPerChunk = SessionFormat.DefaultFramesPerChunk)
+        {
+            var fs = new FileStream(path, FileMode.CreateNew, FileAccess.Write, FileShare.Read);
+            try
+            {
+                return new SessionWriter(fs, metadata, samplesPerChunk, framesPerChunk);
+            }
+            catch
+            {
+                fs.Dispose();
+                File.Delete(path);
+                throw;
+            }
         }
     }
 }

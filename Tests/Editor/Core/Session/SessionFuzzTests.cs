@@ -329,5 +329,39 @@ namespace EgoMDM.Tests
                 else Assert.Less(perByte, perByteSmall * 1.1, "bytes checksummed per byte of file");
             }
         }
+
+        [Test]
+        public void CutAtEveryByteLosesAtMostTheChunkBeingWritten()
+        {
+            // A crash at any moment: every chunk complete before the cut is recovered with its content, the
+            // chunk the cut falls in is the only one lost, and nothing after the cut is invented.
+            Session original = SessionTestData.GoldenSession(10, 3);
+            byte[] clean = SessionWriter.ToBytes(original, 4, 2);
+            SessionReadResult full = SessionReader.Read(clean);
+            for (int cut = SessionFormat.Magic.Length; cut < clean.Length; cut++)
+            {
+                var data = new byte[cut];
+                Array.Copy(clean, data, cut);
+                SessionReadResult r = SessionReader.Read(data);
+                int complete = 0, samples = 0, frames = 0;
+                foreach (SessionChunkInfo c in full.Chunks)
+                {
+                    if (c.Offset + 20 + c.PayloadLength > cut) break;
+                    complete++;
+                    if (c.Type == SessionFormat.TypeDevices) samples += (c.PayloadLength - 6) / 38;
+                    if (c.Type == SessionFormat.TypeBody) frames += (c.PayloadLength - 6) / 636;
+                }
+                Assert.AreEqual(complete, r.Chunks.Count, "cut at " + cut);
+                for (int i = 0; i < complete; i++) Assert.AreEqual(full.Chunks[i].Offset, r.Chunks[i].Offset, "cut at " + cut);
+                Assert.AreEqual(samples, r.Session.samples.Length, "cut at " + cut);
+                for (int i = 0; i < samples; i++)
+                    if (!SameSample(original.samples[i], r.Session.samples[i]))
+                        SessionAssert.SampleEqual(original.samples[i], r.Session.samples[i], $"cut at {cut}, sample {i}");
+                Assert.AreEqual(frames, r.Session.FrameCount, "cut at " + cut);
+                foreach (SessionDamage d in r.Damage)
+                    Assert.IsTrue(d.Kind == SessionDamageKind.TruncatedChunk || d.Kind == SessionDamageKind.MissingEnd
+                        || d.Kind == SessionDamageKind.HeaderCorrupt || d.Kind == SessionDamageKind.MissingMetadata, $"cut at {cut}: {d}");
+            }
+        }
     }
 }
