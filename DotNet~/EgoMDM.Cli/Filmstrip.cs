@@ -62,8 +62,10 @@ namespace EgoMDM.Cli
             Directory.CreateDirectory(Path.GetDirectoryName(Path.GetFullPath(path)));
             using var image = SKImage.FromBitmap(bitmap);
             using var data = image.Encode(SKEncodedImageFormat.Png, 100);
-            using var file = File.Create(path);
-            data.SaveTo(file);
+            // Whole or not at all: a killed run leaves the previous PNG, not a truncated one.
+            using AtomicFile file = AtomicFile.Create(path);
+            data.SaveTo(file.Stream);
+            file.Commit();
         }
 
         static void DrawLabel(SKCanvas canvas, SKFont font, SKPaint paint, string s, float x, float y) =>

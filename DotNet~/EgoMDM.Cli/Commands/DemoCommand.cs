@@ -64,8 +64,7 @@ namespace EgoMDM.Cli
                 if (read.Session.HasGroundTruth)
                 {
                     string truth = Path.Combine(outDir, name + ".truth.bvh");
-                    using (var w = new StreamWriter(truth, false, new UTF8Encoding(false)) { NewLine = "\n" })
-                        BvhWriter.WriteGroundTruth(w, read.Session);
+                    Outputs.WriteGroundTruthBvh(truth, read.Session);
                     written.Add(truth);
                     rows.Add(new MetricsReport.Row { Name = name, Metrics = perSession.Result(), Counters = rec.Counters });
                     totals = MetricsReport.Sum(totals, rec.Counters);
@@ -82,7 +81,7 @@ namespace EgoMDM.Cli
                 IAnsiConsole console = Terminal.Out();
                 console.Write(MetricsReport.Table(rows, all, $"EgoMDM demo, K = {k}, masking {ControllerMasking.Name(masking)}", console.Profile.Width));
                 string json = Path.Combine(outDir, "metrics.json");
-                File.WriteAllText(json, MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness));
+                Outputs.WriteText(json, MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness));
                 written.Add(json);
             }
             Console.Out.WriteLine("wrote:");
