@@ -78,7 +78,9 @@ namespace EgoMDM.Runtime.Tests
 
         // ---- time spans -------------------------------------------------------------------------------------------
 
-        [TestCase(1e9), TestCase(1e300), TestCase(-1e300), TestCase(1e5)]
+        // A timestamp within the session format's bounds (|t| <= 1e7 s) but far from the others makes the session's
+        // span absurd: the replay refuses it before allocating anything.
+        [TestCase(1e5), TestCase(9.9e6), TestCase(-1e5)]
         public void ASessionWithOneExtremeHeadTimestampIsRefused(double stamp)
         {
             string session = Craft(PathOf($"extreme-{stamp:R}.egosession"), 30, withTruth: false, headTime: i => i == 12 ? stamp : i / 60.0);
@@ -89,6 +91,21 @@ namespace EgoMDM.Runtime.Tests
             StringAssert.Contains("more than the 6 h a session may last", e);
             AssertNoStackTrace(e);
             Assert.IsFalse(File.Exists(bvh), "nothing written");
+        }
+
+        // Beyond the format's bounds the reader drops the sample as damage (session-format.md) and says so; the rest
+        // of the session is reconstructed (exit 0), so one wild value costs one sample, not the recording.
+        [TestCase(1e9), TestCase(1e300), TestCase(-1e300)]
+        public void AHeadTimestampBeyondTheFormatBoundsIsDroppedAndTheRestReconstructed(double stamp)
+        {
+            string session = Craft(PathOf($"wild-{stamp:R}.egosession"), 30, withTruth: false, headTime: i => i == 12 ? stamp : i / 60.0);
+            string bvh = PathOf($"wild-{stamp:R}.bvh");
+            int rc = Run(out string o, out string e, "reconstruct", session, "--out", bvh, "--model", _model.Path, "--steps", "1");
+            Assert.AreEqual(ExitCode.Ok, rc, e);
+            StringAssert.Contains("1 with a timestamp or position out of bounds dropped", e);
+            AssertNoStackTrace(e);
+            Assert.IsTrue(File.Exists(bvh));
+            StringAssert.Contains("30 frames (0.50 s)", o, "the ticks of the good samples (0 to 29/60 s), nothing towards the wild one");
         }
 
         [Test]
@@ -140,7 +157,7 @@ namespace EgoMDM.Runtime.Tests
         {
             string folder = PathOf(name);
             Craft(Path.Combine(folder, "walk.egosession"), 90, withTruth: true);
-            Craft(Path.Combine(folder, "corrupt.egosession"), 60, withTruth: true, frameTime: f => f == 59 ? 1e9 : f / 60.0);
+            Craft(Path.Combine(folder, "corrupt.egosession"), 60, withTruth: true, frameTime: f => f == 59 ? 1e6 : f / 60.0); // within the reader's 1e7 s bound, beyond the 6 h span
             File.WriteAllText(Path.Combine(folder, "notes.egosession"), "not a session");
             return folder;
         }

@@ -46,7 +46,6 @@ namespace EgoMDM.Cli
                 Outputs.WriteFilmstrip(png, rec, read.Session, $"{rec.Name}  K={opt.EffectiveSteps(model)}");
                 Console.Out.WriteLine($"{png}: filmstrip");
             }
-            if (!read.IsClean) Console.Error.WriteLine($"warning: {path}: {read.Damage.Count} damage finding(s); intact chunks were used.");
             if (rec.HasGroundTruth)
             {
                 MetricResults m = metrics.Result();
