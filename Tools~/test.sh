@@ -28,6 +28,8 @@ if [ "$run_dotnet" = 1 ]; then
     echo "error: dotnet not found; install the .NET SDK (10)" >&2
     runner_errors=$((runner_errors + 1))
   else
+    # The stub fidelity and dependency checks read the Unity packages' sources (the tests unpack them too if needed).
+    bash "Tools~/unpack_unity_packages.sh" || echo "warning: Unity package sources not unpacked; EgoMDM.Package.Tests will fail" >&2
     dotnet test DotNet~/EgoMDM.slnx --nologo --logger "trx" --results-directory "$RESULTS/dotnet" \
       2>&1 | tee "$RESULTS/dotnet/console.log"
     rc=${PIPESTATUS[0]}
