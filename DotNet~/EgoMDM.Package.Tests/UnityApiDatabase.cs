@@ -42,5 +42,15 @@ namespace EgoMDM.Package.Tests
         }
 
         public bool TryGetKind(string fqn, out string kind) => _kinds.TryGetValue(fqn, out kind);
+
+        /// <summary>The fqn of every type the database documents.</summary>
+        public IEnumerable<string> TypeNames
+        {
+            get
+            {
+                foreach (var kv in _kinds)
+                    if (kv.Value == "type") yield return kv.Key;
+            }
+        }
     }
 }
