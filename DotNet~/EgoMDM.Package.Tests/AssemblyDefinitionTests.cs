@@ -94,11 +94,8 @@ namespace EgoMDM.Package.Tests
         {
             var names = new HashSet<string>();
             var files = Directory.GetFiles(PackageRoot.Path, "*.asmdef", SearchOption.AllDirectories);
-            var external = new HashSet<string>
-            {
-                "Unity.Sentis", "Unity.Burst", "Unity.Mathematics", "Unity.Collections",
-                "UnityEngine.TestRunner", "UnityEditor.TestRunner",
-            };
+            // The Unity assemblies that have stubs (and so a compile check can reference them).
+            var external = new HashSet<string>(UnityAssemblies.Package.Keys);
             var all = new List<JsonElement>();
             foreach (string f in files)
             {

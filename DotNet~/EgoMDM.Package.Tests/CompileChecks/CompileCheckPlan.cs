@@ -159,7 +159,7 @@ namespace EgoMDM.Package.Tests
             var sb = new StringBuilder();
             sb.Append("<Project Sdk=\"Microsoft.NET.Sdk\">\n");
             sb.Append("  <!-- Generated from " + c.Asmdef.Folder + "/" + System.IO.Path.GetFileName(c.Asmdef.Path) +
-                      (c.Variant == null ? "" : " with " + c.Variant + " (" + string.Join(", ", c.Installed.Keys.Where(k => !k.StartsWith("com.unity.modules.")).OrderBy(k => k)) + " installed)") +
+                      (c.Variant == null ? "" : " with " + c.Variant + " (" + string.Join(", ", c.Asmdef.VersionDefines.Where(v => v.Define == c.Variant).Select(v => v.Resource)) + " installed)") +
                       " by EgoMDM.Package.Tests/CompileChecks:\n");
             sb.Append("       do not edit; to regenerate, run CompileCheckProjectTests with EGOMDM_WRITE_CHECKS=1. -->\n");
             sb.Append("  <PropertyGroup>\n");

@@ -1,4 +1,4 @@
-// Stand-ins for Unity.Mathematics (a package the API database lacks: see package-api.txt for the sources).
+// Stand-ins for Unity.Mathematics (com.unity.mathematics): checked against its sources in shared/unity-packages.
 namespace Unity.Mathematics
 {
     public struct float3
