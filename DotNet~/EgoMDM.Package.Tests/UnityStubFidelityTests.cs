@@ -197,13 +197,15 @@ namespace EgoMDM.Package.Tests
         [Test]
         public void AStubInTheWrongAssemblyIsReported()
         {
-            // UnityEngine's stub assembly holding a Mathematics type: as if Unity.Mathematics were not referenced.
-            var stub = ReflectedApi.Of(typeof(Unity.Mathematics.float3));
-            Assert.That(stub.Assembly, Is.EqualTo("Unity.Mathematics"));
-            var real = PackageApiIndex.Shared.Types["Unity.Mathematics.float3"];
-            Assert.That(real.Assembly, Is.EqualTo(stub.Assembly));
-            var problems = StubFidelity.Problems(new[] { typeof(UnityEngine.Vector3) }, PackageApiIndex.Shared, UnityApiDatabase.Shared);
-            Assert.That(problems, Is.Empty, "Vector3 is an engine type in UnityEngine");
+            // As if float3 were stubbed in UnityEngine: code referencing only UnityEngine would compile here but not in Unity.
+            var problems = StubFidelity.Problems(new[] { typeof(Unity.Mathematics.float3) }, PackageApiIndex.Shared, UnityApiDatabase.Shared,
+                assemblyOverride: "UnityEngine");
+            Assert.That(problems, Is.EqualTo(new[] { "wrong assembly: Unity.Mathematics.float3 is stubbed in UnityEngine but declared by com.unity.mathematics (Unity.Mathematics)" }));
+            problems = StubFidelity.Problems(new[] { typeof(UnityEngine.Vector3) }, PackageApiIndex.Shared, UnityApiDatabase.Shared,
+                assemblyOverride: "Unity.Mathematics");
+            Assert.That(problems, Is.EqualTo(new[] { "wrong assembly: UnityEngine.Vector3 is an engine type (UnityEngine) but stubbed in Unity.Mathematics" }));
+            Assert.That(StubFidelity.Problems(new[] { typeof(Unity.Mathematics.float3), typeof(UnityEngine.Vector3) }, PackageApiIndex.Shared,
+                UnityApiDatabase.Shared), Is.Empty, "both are where they belong");
         }
     }
 }

@@ -25,7 +25,10 @@ namespace EgoMDM.Package.Tests
             "UnityEngine", "UnityEngine.TestTools", "UnityEngine.XR", "UnityEditor",
         };
 
-        public static List<string> Problems(IEnumerable<Type> stubTypes, PackageApiIndex index, UnityApiDatabase db, string stripPrefix = null)
+        /// <param name="stripPrefix">a namespace prefix to drop (the tests' mutants stand for real types)</param>
+        /// <param name="assemblyOverride">the stub assembly to assume the types are in (tests only)</param>
+        public static List<string> Problems(IEnumerable<Type> stubTypes, PackageApiIndex index, UnityApiDatabase db, string stripPrefix = null,
+            string assemblyOverride = null)
         {
             var problems = new List<string>();
             foreach (Type t in stubTypes)
@@ -34,7 +37,8 @@ namespace EgoMDM.Package.Tests
                 var stub = ReflectedApi.Of(t);
                 if (stripPrefix != null) Strip(stub, stripPrefix);
                 string ns = Rename(t.Namespace ?? "", stripPrefix);
-                bool isStubAssembly = UnityAssemblies.Package.ContainsKey(t.Assembly.GetName().Name);
+                if (assemblyOverride != null) stub.Assembly = assemblyOverride;
+                bool isStubAssembly = UnityAssemblies.Package.ContainsKey(stub.Assembly);
                 if (index.Types.TryGetValue(stub.Fqn, out ApiType real))
                     problems.AddRange(ComparePackageType(stub, real, index, isStubAssembly));
                 else if (index.NamespacePackages.TryGetValue(ns, out var packages) && !SharedWithEngine.Contains(ns))
