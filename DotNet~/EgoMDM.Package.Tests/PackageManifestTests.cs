@@ -30,6 +30,8 @@ namespace EgoMDM.Package.Tests
         [TestCase("com.unity.collections", @"^2\.\d+\.\d+$")]
         [TestCase("com.unity.modules.xr", @"^1\.0\.0$")]
         [TestCase("com.unity.xr.openxr", @"^1\.\d+\.\d+$")]
+        [TestCase("com.unity.inputsystem", @"^1\.\d+\.\d+$")]
+        [TestCase("com.unity.xr.core-utils", @"^2\.\d+\.\d+$")]
         public void PackageJsonDependsOn(string package, string versionPattern)
         {
             var deps = Load("package.json").GetProperty("dependencies");

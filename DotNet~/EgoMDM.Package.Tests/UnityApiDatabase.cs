@@ -43,6 +43,33 @@ namespace EgoMDM.Package.Tests
 
         public bool TryGetKind(string fqn, out string kind) => _kinds.TryGetValue(fqn, out kind);
 
+        HashSet<string> _owners;
+
+        /// <summary>
+        /// Whether the database documents the type: as a type row, or through its members alone (some types have
+        /// member pages but no type page, e.g. Unity.Jobs.IJob has only Unity.Jobs.IJob.Execute). Member fqns name
+        /// a generic owner with '_' (NativeArray_1), type rows with '`'.
+        /// </summary>
+        public bool HasType(string typeFqn)
+        {
+            if (_kinds.TryGetValue(typeFqn, out string k) && k == "type") return true;
+            if (_owners == null)
+            {
+                var owners = new HashSet<string>(StringComparer.Ordinal);
+                foreach (var kv in _kinds)
+                {
+                    if (kv.Value == "type") continue;
+                    string name = kv.Key;
+                    int paren = name.IndexOf('(');
+                    if (paren >= 0) name = name.Substring(0, paren);
+                    int dot = name.LastIndexOf('.');
+                    if (dot > 0) owners.Add(name.Substring(0, dot));
+                }
+                _owners = owners;
+            }
+            return _owners.Contains(typeFqn.Replace('`', '_'));
+        }
+
         /// <summary>The fqn of every type the database documents.</summary>
         public IEnumerable<string> TypeNames
         {

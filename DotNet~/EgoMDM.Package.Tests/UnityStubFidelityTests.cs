@@ -52,6 +52,33 @@ namespace EgoMDM.Package.Tests
         }
 
         [Test]
+        public void EachStubProjectReferencesOnlyWhatItsRealAssemblyReferences()
+        {
+            // A stub referencing more than the real assembly could let a stub signature use a type the real one cannot.
+            string stubs = System.IO.Path.Combine(PackageRoot.Path, "DotNet~", "UnityStubs");
+            var checkedAny = false;
+            foreach (var kv in UnityAssemblies.Package)
+            {
+                var project = System.Xml.Linq.XDocument.Load(System.IO.Path.Combine(PackageRoot.Path, "DotNet~", UnityAssemblies.StubProject(kv.Key)));
+                var refs = project.Descendants("ProjectReference").Select(e => System.IO.Path.GetFileNameWithoutExtension(e.Attribute("Include").Value)).ToList();
+                if (kv.Value == null)
+                {
+                    Assert.That(refs, Is.SubsetOf(kv.Key == "UnityEditor" ? new[] { "UnityEngine" } : new string[0]), kv.Key);
+                    continue;
+                }
+                var p = UnityPackageMirror.Packages[kv.Value];
+                var real = System.IO.Directory.GetFiles(p.Folder, "*.asmdef", System.IO.SearchOption.AllDirectories)
+                    .Select(f => AssemblyDefinition.Load(f, p.Folder)).First(a => a.Name == kv.Key);
+                if (real.References.Any(r => r.StartsWith("GUID:", StringComparison.Ordinal))) continue; // unresolvable without .meta files (OpenXR)
+                var allowed = new HashSet<string>(real.References) { "UnityEngine" };
+                if (real.IsEditorOnly) allowed.Add("UnityEditor");
+                Assert.That(refs, Is.SubsetOf(allowed), kv.Key + " references more than " + kv.Value + "'s asmdef does");
+                checkedAny = true;
+            }
+            Assert.That(checkedAny, Is.True);
+        }
+
+        [Test]
         public void TheIndexReadsThePackagesSources()
         {
             var index = PackageApiIndex.Shared;
@@ -84,6 +111,38 @@ namespace EgoMDM.Package.Tests
             Assert.That(add.Single(m => m.Arity == 1).Returns, Is.EqualTo("!!0"));
             Assert.That(index.NamespacePackages["UnityEngine.XR.OpenXR"], Does.Contain("com.unity.xr.openxr"));
             Assert.That(index.BuildTime.TotalSeconds, Is.LessThan(30), "the index must stay cheap");
+        }
+
+        [TestCase("Unity.Sentis", "com.unity.sentis")]
+        [TestCase("Unity.InferenceEngine", "com.unity.ai.inference")]
+        [TestCase("UnityEngine.InputSystem", "com.unity.inputsystem")]
+        [TestCase("UnityEngine.InputSystem.XR", "com.unity.inputsystem")]
+        [TestCase("UnityEngine.XR.OpenXR", "com.unity.xr.openxr")]
+        [TestCase("Unity.XR.CoreUtils", "com.unity.xr.core-utils")]
+        [TestCase("Unity.Collections", "com.unity.collections")]
+        [TestCase("Unity.Mathematics", "com.unity.mathematics")]
+        [TestCase("Unity.Burst", "com.unity.burst")]
+        [TestCase("UnityEngine.TestTools", "com.unity.test-framework")]
+        public void NamespacesBelongToTheirPackages(string ns, string package)
+        {
+            Assert.That(PackageApiIndex.Shared.NamespacePackages[ns], Is.EqualTo(new[] { package }));
+        }
+
+        [Test]
+        public void EngineTypesOfSharedNamespacesAreAnsweredByTheDatabase()
+        {
+            // NativeArray is UnityEngine.CoreModule's, not com.unity.collections': the index lacks it, the database has it.
+            Assert.That(PackageApiIndex.Shared.Types.ContainsKey("Unity.Collections.NativeArray`1"), Is.False);
+            Assert.That(UnityApiDatabase.Shared.TryGetKind("Unity.Collections.NativeArray`1", out string k) && k == "type", Is.True);
+            Assert.That(StubFidelity.SharedWithEngine, Does.Contain("Unity.Collections"));
+            // IJob has no type row, only its Execute: documented by its members.
+            Assert.That(UnityApiDatabase.Shared.HasType("Unity.Jobs.IJob"), Is.True);
+            Assert.That(UnityApiDatabase.Shared.HasType("Unity.Collections.NativeArray`1"), Is.True);
+            Assert.That(UnityApiDatabase.Shared.HasType("Unity.Jobs.IJobFake"), Is.False);
+            var ijob = StubFidelity.Problems(new[] { typeof(Mutants.Unity.Jobs.IJob) }, PackageApiIndex.Shared, UnityApiDatabase.Shared, MutantPrefix);
+            Assert.That(ijob, Is.Empty, string.Join("\n", ijob));
+            // A package-only namespace is not: the database's Input System pages are not what the package declares.
+            Assert.That(StubFidelity.SharedWithEngine, Does.Not.Contain("UnityEngine.InputSystem"));
         }
 
         [Test]
@@ -256,6 +315,11 @@ namespace EgoMDM.Package.Tests.Mutants.Unity.Mathematics
     public class float3x3 { } // a struct in Mathematics
 
     public struct float7 { }  // invented
+}
+
+namespace EgoMDM.Package.Tests.Mutants.Unity.Jobs
+{
+    public interface IJob { void Execute(); } // correct: the database has Unity.Jobs.IJob.Execute but no type row
 }
 
 namespace EgoMDM.Package.Tests.Mutants.UnityEngine.InputSystem

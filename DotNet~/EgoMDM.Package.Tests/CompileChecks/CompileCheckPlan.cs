@@ -51,9 +51,28 @@ namespace EgoMDM.Package.Tests
                 if (unity >= PackageVersion.Parse(major + "." + minor)) yield return "UNITY_" + major + "_" + minor + "_OR_NEWER";
         }
 
-        public static CompileCheckPlan For(string root, List<AssemblyDefinition> asmdefs, PackageVersion unity,
-            Dictionary<string, string> installed, IReadOnlyDictionary<string, MirroredPackage> mirror)
+        /// <summary>The variant that compiles a player assembly as the editor does (UNITY_EDITOR, UnityEditor
+        /// referenced), made where its sources hold #if UNITY_EDITOR blocks: the player check skips them.</summary>
+        public const string EditorVariant = "UNITY_EDITOR";
+
+        /// <summary>Whether any source of the asmdef's folder (nested asmdef folders excluded) tests UNITY_EDITOR.</summary>
+        public static bool UsesEditorDefine(string root, AssemblyDefinition a, List<AssemblyDefinition> all)
         {
+            string dir = Path.Combine(root, a.Folder);
+            if (!Directory.Exists(dir)) return false;
+            var nested = all.Where(o => o != a && o.Folder.StartsWith(a.Folder + "/", StringComparison.Ordinal))
+                .Select(o => Path.Combine(root, o.Folder) + Path.DirectorySeparatorChar).ToList();
+            foreach (string f in Directory.GetFiles(dir, "*.cs", SearchOption.AllDirectories))
+                if (!nested.Any(n => f.StartsWith(n, StringComparison.Ordinal)) && File.ReadAllText(f).Contains("UNITY_EDITOR"))
+                    return true;
+            return false;
+        }
+
+        public static CompileCheckPlan For(string root, List<AssemblyDefinition> asmdefs, PackageVersion unity,
+            Dictionary<string, string> installed, IReadOnlyDictionary<string, MirroredPackage> mirror,
+            Func<AssemblyDefinition, bool> usesEditorDefine = null)
+        {
+            usesEditorDefine = usesEditorDefine ?? (a => UsesEditorDefine(root, a, asmdefs));
             var plan = new CompileCheckPlan();
             var byName = asmdefs.ToDictionary(a => a.Name, StringComparer.Ordinal);
             var byGuid = asmdefs.Where(a => a.Guid != null).ToDictionary(a => a.Guid, a => a.Name, StringComparer.Ordinal);
@@ -74,6 +93,7 @@ namespace EgoMDM.Package.Tests
                         foreach (string g in gone) with.Remove(g);
                     configs.Add((vd.Define, with));
                 }
+                if (!a.IsEditorOnly && usesEditorDefine(a)) configs.Add((EditorVariant, installed));
                 foreach (var (variant, inst) in configs)
                     plan.Checks.Add(plan.Build(a, variant, inst, unity, asmdefs, byName, byGuid));
             }
@@ -102,9 +122,10 @@ namespace EgoMDM.Package.Tests
                 }
                 else Errors.Add(a.Name + ": reference " + r + " is neither an asmdef of this package nor a stubbed Unity assembly (UnityAssemblies)");
             }
+            bool editor = a.IsEditorOnly || variant == EditorVariant;
             if (!a.NoEngineReferences) refs.Add(UnityAssemblies.StubProject("UnityEngine"));
-            // Player builds have no UnityEditor: only editor-only assemblies see it.
-            if (a.IsEditorOnly && !a.NoEngineReferences) refs.Add(UnityAssemblies.StubProject("UnityEditor"));
+            // Player builds have no UnityEditor: only editor-only assemblies, and the editor variant, see it.
+            if (editor && !a.NoEngineReferences) refs.Add(UnityAssemblies.StubProject("UnityEditor"));
             c.ProjectReferences = refs.Distinct().ToList();
 
             bool tests = a.References.Contains("UnityEngine.TestRunner") || a.References.Contains("UnityEditor.TestRunner") ||
@@ -117,7 +138,7 @@ namespace EgoMDM.Package.Tests
             }
 
             var defines = new List<string>(UnityVersionDefines(unity));
-            if (a.IsEditorOnly) defines.Add("UNITY_EDITOR");
+            if (editor) defines.Add("UNITY_EDITOR");
             if (tests) defines.Add("UNITY_INCLUDE_TESTS");
             if (installed.ContainsKey("com.unity.inputsystem")) defines.Add("ENABLE_INPUT_SYSTEM");
             foreach (var vd in a.VersionDefines)

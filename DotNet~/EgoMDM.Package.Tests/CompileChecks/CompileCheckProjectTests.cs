@@ -158,7 +158,7 @@ namespace EgoMDM.Package.Tests
             rt.VersionDefines.Add(new AssemblyDefinition.VersionDefine("com.unity.ai.inference", "2.0.0", "USE_IE"));
             rt.VersionDefines.Add(new AssemblyDefinition.VersionDefine("com.unity.burst", "[1.9,2.0)", "NEW_BURST"));
             rt.VersionDefines.Add(new AssemblyDefinition.VersionDefine("Unity", "6000.0", "UNITY_SIX"));
-            var plan = CompileCheckPlan.For("/", new List<AssemblyDefinition> { rt }, PackageVersion.Parse("6000.0"), SentisInstalled, MirrorWithInference);
+            var plan = CompileCheckPlan.For("/", new List<AssemblyDefinition> { rt }, PackageVersion.Parse("6000.0"), SentisInstalled, MirrorWithInference, a => false);
             Assert.That(plan.Errors, Is.Empty, string.Join("\n", plan.Errors));
             Assert.That(plan.Checks.Select(c => c.Name), Is.EqualTo(new[] { "Rt", "Rt.USE_IE" }));
             var a = plan.Checks[0];
@@ -187,7 +187,7 @@ namespace EgoMDM.Package.Tests
             tests.PrecompiledReferences.Add("nunit.framework.dll");
             tests.DefineConstraints.Add("UNITY_INCLUDE_TESTS");
             var all = new List<AssemblyDefinition> { rt, core, ed, tests };
-            var plan = CompileCheckPlan.For("/", all, PackageVersion.Parse("6000.0"), SentisInstalled, MirrorWithInference);
+            var plan = CompileCheckPlan.For("/", all, PackageVersion.Parse("6000.0"), SentisInstalled, MirrorWithInference, a => false);
             Assert.That(plan.Errors, Is.Empty, string.Join("\n", plan.Errors));
             var r = plan.Checks.Single(c => c.Name == "Rt");
             var e = plan.Checks.Single(c => c.Name == "Ed");
@@ -207,13 +207,32 @@ namespace EgoMDM.Package.Tests
         }
 
         [Test]
+        public void PlayerCodeWithEditorBlocksIsAlsoCheckedAsTheEditorCompilesIt()
+        {
+            var rt = Asm("Rt", "Runtime");
+            var ed = Asm("Ed", "Editor", "Rt");
+            ed.IncludePlatforms.Add("Editor");
+            var plan = CompileCheckPlan.For("/", new List<AssemblyDefinition> { rt, ed }, PackageVersion.Parse("6000.0"), SentisInstalled,
+                MirrorWithInference, a => true);
+            Assert.That(plan.Checks.Select(c => c.Name), Is.EqualTo(new[] { "Rt", "Rt.UNITY_EDITOR", "Ed" }), "editor-only assemblies need no variant");
+            var player = plan.Checks[0];
+            var inEditor = plan.Checks[1];
+            Assert.That(player.Defines, Does.Not.Contain("UNITY_EDITOR"));
+            Assert.That(player.ProjectReferences, Does.Not.Contain(UnityAssemblies.StubProject("UnityEditor")));
+            Assert.That(inEditor.Defines, Does.Contain("UNITY_EDITOR"));
+            Assert.That(inEditor.ProjectReferences, Does.Contain(UnityAssemblies.StubProject("UnityEditor")));
+            plan = CompileCheckPlan.For("/", new List<AssemblyDefinition> { rt }, PackageVersion.Parse("6000.0"), SentisInstalled, MirrorWithInference, a => false);
+            Assert.That(plan.Checks.Select(c => c.Name), Is.EqualTo(new[] { "Rt" }));
+        }
+
+        [Test]
         public void UnsatisfiedConstraintsUnknownReferencesAndUnknownDllsAreErrors()
         {
             var a = Asm("A", "A", "Some.Unknown.Assembly", "GUID:0123456789abcdef0123456789abcdef");
             a.DefineConstraints.Add("UNITY_INCLUDE_TESTS");
             a.OverrideReferences = true;
             a.PrecompiledReferences.Add("Moq.dll");
-            var plan = CompileCheckPlan.For("/", new List<AssemblyDefinition> { a }, PackageVersion.Parse("6000.0"), SentisInstalled, MirrorWithInference);
+            var plan = CompileCheckPlan.For("/", new List<AssemblyDefinition> { a }, PackageVersion.Parse("6000.0"), SentisInstalled, MirrorWithInference, a => false);
             Assert.That(plan.Errors, Has.Some.Contains("Some.Unknown.Assembly is neither"));
             Assert.That(plan.Errors, Has.Some.Contains("GUID:0123456789abcdef0123456789abcdef is no asmdef"));
             Assert.That(plan.Errors, Has.Some.Contains("defineConstraint UNITY_INCLUDE_TESTS does not hold"));

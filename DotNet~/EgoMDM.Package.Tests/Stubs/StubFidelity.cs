@@ -46,7 +46,7 @@ namespace EgoMDM.Package.Tests
                 else
                 {
                     problems.AddRange(CompareEngineType(t, stripPrefix, db));
-                    if (isStubAssembly && db.TryGetKind(Rename(UnityApiName.OfType(t), stripPrefix), out string k) && k == "type")
+                    if (isStubAssembly && db.HasType(Rename(UnityApiName.OfType(t), stripPrefix)))
                     {
                         string expected = stub.Fqn.StartsWith("UnityEditor", StringComparison.Ordinal) ? "UnityEditor" : "UnityEngine";
                         if (stub.Assembly != expected)
@@ -77,6 +77,7 @@ namespace EgoMDM.Package.Tests
             {
                 string fqn = Rename(UnityApiName.OfMember(m), stripPrefix);
                 string kind = UnityApiName.Kind(m);
+                if (m is Type && !db.TryGetKind(fqn, out _) && db.HasType(fqn)) continue; // documented by its members only
                 if (!db.TryGetKind(fqn, out string found))
                     yield return "not in unity6-api.db: " + fqn + " (" + kind + ")";
                 else if (found != kind)
