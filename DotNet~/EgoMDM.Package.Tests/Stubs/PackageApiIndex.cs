@@ -54,7 +54,7 @@ namespace EgoMDM.Package.Tests
         {
             "UNITY_EDITOR", "UNITY_5_3_OR_NEWER", "UNITY_2019_4_OR_NEWER", "UNITY_2020_3_OR_NEWER", "UNITY_2021_3_OR_NEWER",
             "UNITY_2022_3_OR_NEWER", "UNITY_2023_1_OR_NEWER", "UNITY_6000_0_OR_NEWER", "ENABLE_INPUT_SYSTEM",
-            "UNITY_INCLUDE_TESTS", "ENABLE_UNITY_COLLECTIONS_CHECKS", "UNITY_64",
+            "UNITY_INCLUDE_TESTS", "ENABLE_UNITY_COLLECTIONS_CHECKS", "UNITY_64", "ENABLE_VR", "ENABLE_XR_MODULE",
         };
 
         /// <summary>The assemblies whose sources are indexed: runtime asmdefs, the Test Framework's editor side and
@@ -66,6 +66,16 @@ namespace EgoMDM.Package.Tests
             if (f.Contains("/Tests/") && !f.Contains("/Tests/TestFixture/")) return false;
             if (asmdef.IsEditorOnly && asmdef.Name != "UnityEditor.TestRunner") return false;
             return true;
+        }
+
+        /// <summary>A package asmdef's versionDefine as this project sees it: Unity 6000.0, the built-in modules
+        /// and the mirrored packages installed, nothing else (no Oculus or uGUI packages).</summary>
+        static bool VersionDefineHolds(AssemblyDefinition.VersionDefine v, HashSet<string> mirrored)
+        {
+            if (v.Resource == "Unity")
+                return PackageVersion.TryParse((v.Expression ?? "").Trim('[', '(', ']', ')').Split(',')[0], out _) &&
+                       PackageVersion.Satisfies(v.Expression, PackageVersion.Parse("6000.0"));
+            return v.Resource.StartsWith("com.unity.modules.", StringComparison.Ordinal) || mirrored.Contains(v.Resource);
         }
 
         sealed class Source
@@ -86,6 +96,7 @@ namespace EgoMDM.Package.Tests
             var index = new PackageApiIndex();
             var files = new List<(string path, CSharpParseOptions options, string assembly, string package)>();
             var stubbedPackages = new HashSet<string>(UnityAssemblies.Package.Values.Where(v => v != null));
+            var mirrored = new HashSet<string>(packages.Select(p => p.Name));
             foreach (var p in packages)
             {
                 if (!stubbedPackages.Contains(p.Name)) continue; // e.g. Animation Rigging: a style reference only
@@ -94,7 +105,8 @@ namespace EgoMDM.Package.Tests
                 foreach (var a in asmdefs)
                 {
                     if (!Indexed(a.Folder, a)) continue;
-                    var symbols = Symbols.Concat(a.VersionDefines.Select(v => v.Define)).Concat(new[] { "UNITY_TESTS_FRAMEWORK" });
+                    var symbols = Symbols.Concat(a.VersionDefines.Where(v => VersionDefineHolds(v, mirrored)).Select(v => v.Define))
+                        .Concat(new[] { "UNITY_TESTS_FRAMEWORK" });
                     var options = new CSharpParseOptions(LanguageVersion.Latest, DocumentationMode.None, SourceCodeKind.Regular, symbols);
                     string dir = Path.Combine(p.Folder, a.Folder);
                     var nested = asmdefs.Where(o => o != a && (o.Folder + "/").StartsWith(a.Folder + "/", StringComparison.Ordinal) && o.Folder != a.Folder)
