@@ -52,6 +52,15 @@ namespace EgoMDM.Package.Tests
         }
 
         [Test]
+        public void TheseTestsSeeEveryStubAssembly()
+        {
+            string project = System.IO.File.ReadAllText(System.IO.Path.Combine(PackageRoot.Path, "DotNet~", "EgoMDM.Package.Tests", "EgoMDM.Package.Tests.csproj"));
+            foreach (string name in UnityAssemblies.Package.Keys)
+                StringAssert.Contains("<ProjectReference Include=\"../" + UnityAssemblies.StubProject(name) + "\" />", project,
+                    "EgoMDM.Package.Tests must reference the stub project " + name + " to reflect over it");
+        }
+
+        [Test]
         public void EachStubProjectReferencesOnlyWhatItsRealAssemblyReferences()
         {
             // A stub referencing more than the real assembly could let a stub signature use a type the real one cannot.

@@ -163,6 +163,8 @@ public static class Helpers
     public void ProcessAnimation(AnimationStream s) { Helpers.Fine(1f); Helpers.Log(1f); }
     public void ProcessRootMotion(AnimationStream s) { }
 }
+[BurstCompile] public struct ManagedFieldJob : IJob { public float[] Weights; public void Execute() { } }
+[BurstCompile] public struct ManagedReturnJob : IJob { public void Execute() { var n = Environment.NewLine; } }
 public struct NotBurstJob : IJob { public void Execute() { throw new Exception(); } }  // no [BurstCompile]: not walked
 ";
 
@@ -201,6 +203,8 @@ public struct NotBurstJob : IJob { public void Execute() { throw new Exception()
             Expect(w, "DelegateJob", "managed type", "delegate or lambda");
             Expect(w, "DotNetJob", "non-Burst API", "System.Convert.ToDouble");
             Expect(w, "PropertyJob", "static mutable field", "Helpers.s_counter", "PropertyJob.Execute", "Helpers.Property.get");
+            Expect(w, "ManagedFieldJob", "managed type", "job field ManagedFieldJob.Weights of type float[]");
+            Expect(w, "ManagedReturnJob", "managed type", "get_NewLine returns string");
             // Fine code, a [BurstDiscard] method and a job without [BurstCompile] report nothing.
             Assert.That(From(w, "AnimationJob"), Is.Empty, string.Join("\n", From(w, "AnimationJob")));
             Assert.That(From(w, "NotBurstJob"), Is.Empty);

@@ -137,6 +137,14 @@ namespace EgoMDM.Package.Tests
         public void Walk(IMethodSymbol root)
         {
             Roots.Add(Name(root));
+            // A job struct is copied to native memory: every field must be unmanaged (CSharpLanguageSupport_Types.md,
+            // "Struct types"), used or not.
+            var job = root.ContainingType;
+            if (job != null && job.TypeKind == TypeKind.Struct && IsBurstCompiled(job))
+                foreach (var f in job.GetMembers().OfType<IFieldSymbol>())
+                    if (!f.IsStatic && IsManaged(f.Type))
+                        Report("managed type", "job field " + job.Name + "." + f.Name + " of type " + f.Type.ToDisplayString(),
+                            f.DeclaringSyntaxReferences.FirstOrDefault()?.GetSyntax(), new List<string> { Name(root) });
             Visit(root, new List<string>());
         }
 
@@ -258,6 +266,8 @@ namespace EgoMDM.Package.Tests
                 if (IsManaged(ta)) Report("managed type", "type argument " + ta.ToDisplayString() + " of " + target.Name, at, chain);
             foreach (var p in target.Parameters)
                 if (IsManaged(p.Type)) Report("managed type", target.Name + " takes " + p.Type.ToDisplayString(), at, chain);
+            if (!target.ReturnsVoid && IsManaged(target.ReturnType))
+                Report("managed type", target.Name + " returns " + target.ReturnType.ToDisplayString(), at, chain);
         }
 
         static bool IsStaticReadonlyArrayRead(IOperation arrayRef) =>
