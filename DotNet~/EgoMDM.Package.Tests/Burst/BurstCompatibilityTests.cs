@@ -141,6 +141,7 @@ public static class Helpers
     public static float CallsDotNet(float x) => (float)Convert.ToDouble(x);
     public static float Fine(float x) => MathF.Sqrt(Math.Abs(x)) + (float.IsFinite(x) ? 1f : 0f) + Lookup(0);
     public static int Property => s_counter;                                         // static mutable, via a getter
+    public static float Generic<T>(T shape) where T : struct, IShape => shape.Area();   // constrained call: no boxing
     [BurstDiscard] public static void Log(float x) { throw new InvalidOperationException(x.ToString()); } // left out by Burst
 }
 
@@ -160,7 +161,7 @@ public static class Helpers
 [BurstCompile] public struct PropertyJob : IJob { public void Execute() { int n = Helpers.Property; } }
 [BurstCompile] public struct AnimationJob : IAnimationJob
 {
-    public void ProcessAnimation(AnimationStream s) { Helpers.Fine(1f); Helpers.Log(1f); }
+    public void ProcessAnimation(AnimationStream s) { Helpers.Fine(1f); Helpers.Log(1f); Helpers.Generic(new Square { Side = 2f }); }
     public void ProcessRootMotion(AnimationStream s) { }
 }
 [BurstCompile] public struct ManagedFieldJob : IJob { public float[] Weights; public void Execute() { } }

@@ -284,6 +284,10 @@ namespace EgoMDM.Package.Tests
                             Report("params array", "params argument of " + inv.TargetMethod.Name + " allocates an array", at, chain);
                     if (inv.TargetMethod.Name == "GetType" && inv.TargetMethod.Parameters.Length == 0)
                         Report("reflection", "GetType()", at, chain);
+                    // A constrained call on a struct type parameter (where T : struct, IFoo) does not box
+                    // (CSharpLanguageSupport_Types.md, "Generic types"); its implementation is the instantiation's,
+                    // which the walk cannot know here.
+                    if (inv.Instance?.Type is ITypeParameterSymbol && inv.TargetMethod.ContainingType.TypeKind == TypeKind.Interface) break;
                     Call(inv.TargetMethod, at, chain);
                     break;
                 case IPropertyReferenceOperation pr:
