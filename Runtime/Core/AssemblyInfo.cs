@@ -13,5 +13,3 @@ using System.Runtime.CompilerServices;
 [assembly: InternalsVisibleTo("EgoMDM.Onnx")]
 [assembly: InternalsVisibleTo("egomdm")]
 [assembly: InternalsVisibleTo("EgoMDM.Benchmarks")]
-[assembly: InternalsVisibleTo("EgoMDM.Unity.CompileCheck")]
-[assembly: InternalsVisibleTo("EgoMDM.Unity.CompileCheck.InferenceEngine")]
