@@ -77,13 +77,23 @@ namespace EgoMDM.Core
             return Quat.NormalizeSafe(new Quat(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t, a.w + (b.w - a.w) * t));
         }
 
-        /// <summary>The angle between two rotations in degrees (q and -q are the same rotation).</summary>
+        /// <summary>
+        /// The angle between two rotations in degrees (q and -q are the same rotation), from the relative rotation's
+        /// vector and scalar parts in double (an acos of the dot product loses a few hundredths of a degree near 0).
+        /// </summary>
         public static float AngleDegrees(Quat a, Quat b)
         {
             double la = Math.Sqrt(a.LengthSquared), lb = Math.Sqrt(b.LengthSquared);
             if (!(la > 0) || !(lb > 0)) return float.PositiveInfinity;
-            double d = Math.Abs(((double)a.x * b.x + (double)a.y * b.y + (double)a.z * b.z + (double)a.w * b.w) / (la * lb));
-            return (float)(2.0 * Math.Acos(Math.Min(1.0, d)) * (180.0 / Math.PI));
+            double ax = a.x / la, ay = a.y / la, az = a.z / la, aw = a.w / la;
+            double bx = b.x / lb, by = b.y / lb, bz = b.z / lb, bw = b.w / lb;
+            // conj(a) * b
+            double w = aw * bw + ax * bx + ay * by + az * bz;
+            double x = aw * bx - bw * ax - (ay * bz - az * by);
+            double y = aw * by - bw * ay - (az * bx - ax * bz);
+            double z = aw * bz - bw * az - (ax * by - ay * bx);
+            double v = Math.Sqrt(x * x + y * y + z * z);
+            return (float)(2.0 * Math.Atan2(v, Math.Abs(w)) * (180.0 / Math.PI));
         }
 
         static void CheckBound(float maxError)
