@@ -2,7 +2,10 @@ using System;
 
 namespace EgoMDM.Core
 {
-    /// <summary>How a <see cref="SessionRecorder"/> cuts its chunks and how often it makes them durable.</summary>
+    /// <summary>
+    /// How a <see cref="SessionRecorder"/> cuts its chunks and how often it makes them durable. An all-zero value
+    /// (<c>default</c>, a fresh serialised field) means <see cref="Default"/>.
+    /// </summary>
     [Serializable]
     public struct SessionRecorderSettings
     {
