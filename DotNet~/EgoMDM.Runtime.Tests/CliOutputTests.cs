@@ -138,12 +138,13 @@ namespace EgoMDM.Runtime.Tests
             File.WriteAllBytes(path, bytes);
             int rc = Run(out _, out string e, "reconstruct", path, "--out", path, "--model", _model.Path, "--steps", "1");
             Assert.AreEqual(ExitCode.Usage, rc, e);
-            StringAssert.Contains($"{path} is a recorded session: refusing to replace it with a BVH", e);
+            // main's OverwriteGuard refuses an output that is an input before Outputs' recorded-session check runs.
+            StringAssert.Contains($"--out {path} is the input {path}; writing it would destroy the input", e);
             CollectionAssert.AreEqual(bytes, File.ReadAllBytes(path), "the recording is intact");
             string bvh = Path.Combine(_dir, "keep.bvh");
             rc = Run(out _, out e, "reconstruct", path, "--out", bvh, "--png", path, "--model", _model.Path, "--steps", "1");
             Assert.AreEqual(ExitCode.Usage, rc, e);
-            StringAssert.Contains("refusing to replace it with a PNG", e);
+            StringAssert.Contains($"--png {path} is the input {path}; writing it would destroy the input", e);
             CollectionAssert.AreEqual(bytes, File.ReadAllBytes(path));
 
             // The helper commands call before doing any work: the same file under another spelling is the same file.

@@ -78,7 +78,8 @@ namespace EgoMDM.Runtime.Tests
 
         // ---- time spans -------------------------------------------------------------------------------------------
 
-        [TestCase(1e9), TestCase(1e300), TestCase(-1e300), TestCase(1e5)]
+        // Within the reader's timestamp bound (SessionFormat.MaxAbsTimestamp): the replay's 6 h limit refuses it.
+        [TestCase(5e6), TestCase(-5e6), TestCase(1e5)]
         public void ASessionWithOneExtremeHeadTimestampIsRefused(double stamp)
         {
             string session = Craft(PathOf($"extreme-{stamp:R}.egosession"), 30, withTruth: false, headTime: i => i == 12 ? stamp : i / 60.0);
@@ -89,6 +90,19 @@ namespace EgoMDM.Runtime.Tests
             StringAssert.Contains("more than the 6 h a session may last", e);
             AssertNoStackTrace(e);
             Assert.IsFalse(File.Exists(bvh), "nothing written");
+        }
+
+        // Beyond the reader's bound the sample is dropped as damage (session-format.md) and the rest reconstructed.
+        [TestCase(1e9), TestCase(1e300), TestCase(-1e300)]
+        public void AHeadTimestampBeyondTheFormatsBoundIsDroppedByTheReader(double stamp)
+        {
+            string session = Craft(PathOf($"dropped-{stamp:R}.egosession"), 30, withTruth: false, headTime: i => i == 12 ? stamp : i / 60.0);
+            string bvh = PathOf($"dropped-{stamp:R}.bvh");
+            int rc = Run(out _, out string e, "reconstruct", session, "--out", bvh, "--model", _model.Path, "--steps", "1");
+            Assert.AreEqual(ExitCode.Ok, rc, e);
+            StringAssert.Contains("damaged", e);
+            AssertNoStackTrace(e);
+            Assert.IsTrue(File.Exists(bvh));
         }
 
         [Test]
@@ -140,7 +154,7 @@ namespace EgoMDM.Runtime.Tests
         {
             string folder = PathOf(name);
             Craft(Path.Combine(folder, "walk.egosession"), 90, withTruth: true);
-            Craft(Path.Combine(folder, "corrupt.egosession"), 60, withTruth: true, frameTime: f => f == 59 ? 1e9 : f / 60.0);
+            Craft(Path.Combine(folder, "corrupt.egosession"), 60, withTruth: true, frameTime: f => f == 59 ? 1e6 : f / 60.0);
             File.WriteAllText(Path.Combine(folder, "notes.egosession"), "not a session");
             return folder;
         }
