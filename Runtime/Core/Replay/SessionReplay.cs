@@ -143,8 +143,9 @@ namespace EgoMDM.Core
         /// </summary>
         public void SetEvaluationMask(bool[] leftTracked, bool[] rightTracked)
         {
-            _maskLeft = leftTracked;
-            _maskRight = rightTracked;
+            // Copied: a caller changing its arrays later must not change frames already cached.
+            _maskLeft = (bool[])leftTracked?.Clone();
+            _maskRight = (bool[])rightTracked?.Clone();
             _flagsStale = true;
             Invalidate();
         }
