@@ -10,10 +10,13 @@ namespace EgoMDM.Onnx
     /// <summary>
     /// The EgoMDM model folder (egomdm.json + egomdm_encoder.onnx + egomdm_denoiser.onnx) on ONNX Runtime, single
     /// threaded and sequential so that a frame's cost is predictable and does not fight the game for cores.
-    /// Both graphs are bound once to pinned arrays (IOBinding), so a call copies a few hundred floats and
-    /// allocates nothing. One instance serves one avatar (batch 1); it is not thread-safe.
+    /// Both graphs are bound to pinned arrays (IOBinding), so a call copies its rows in and out and allocates
+    /// nothing. As <see cref="IBatchedMotionModel"/> one call runs many avatars' rows (the graphs' batch dimension
+    /// is symbolic): the arrays grow to the largest batch seen and each batch size gets its own bindings the first
+    /// time it runs (tensors of exactly that many rows over the same arrays, so no padded rows are computed). As
+    /// <see cref="IRecurrentEncoder"/> / <see cref="IDenoiser"/> it is a batch of one. Not thread-safe.
     /// </summary>
-    public sealed class OnnxMotionModel : IRecurrentEncoder, IDenoiser, IDisposable
+    public sealed class OnnxMotionModel : IRecurrentEncoder, IDenoiser, IBatchedMotionModel, IDisposable
     {
         // The names are the core's MotionTensorLayout, which the Sentis backend binds too.
         public const string EncoderCondInput = MotionTensorLayout.EncoderConditionName, EncoderStateInput = MotionTensorLayout.EncoderStateName;
@@ -22,13 +25,18 @@ namespace EgoMDM.Onnx
         public const string DenoiserContextInput = MotionTensorLayout.DenoiserContextName;
         public const string DenoiserOutput = MotionTensorLayout.DenoiserCleanName;
 
+        /// <summary>Most rows one call takes (a bound, not an allocation: arrays grow as batches need).</summary>
+        public const int MaxBatchRows = 4096;
+
         readonly InferenceSession _encoder, _denoiser;
         readonly RunOptions _runOptions;
-        readonly OrtIoBinding _encoderBinding, _denoiserBinding;
-        readonly List<IDisposable> _owned = new List<IDisposable>();
-        // Pinned by the OrtValues created over them for the model's lifetime.
-        readonly float[] _cond, _state, _context, _nextState;
-        readonly float[] _noisy, _step, _denoiserContext, _clean;
+        // Pinned by the OrtValues created over them until the next growth.
+        float[] _cond, _state, _context, _nextState;
+        float[] _noisy, _step, _denoiserContext, _clean;
+        int _capacity;
+        // Bindings (and the OrtValues they hold) per batch size, made at the first call of that size.
+        OrtIoBinding[] _encoderBindings, _denoiserBindings;
+        readonly List<IDisposable> _bound = new List<IDisposable>();
         bool _disposed;
 
         public ModelManifest Manifest { get; }
@@ -51,36 +59,77 @@ namespace EgoMDM.Onnx
             _encoder = encoder;
             _denoiser = denoiser;
             _runOptions = new RunOptions();
-            _owned.Add(_runOptions);
-
-            _cond = new float[manifest.ConditionSize];
-            _state = new float[manifest.StateSize];
-            _context = new float[manifest.ContextSize];
-            _nextState = new float[manifest.StateSize];
-            _noisy = new float[manifest.SampleSize];
-            _step = new float[1];
-            _denoiserContext = new float[manifest.ContextSize];
-            _clean = new float[manifest.SampleSize];
-
-            _encoderBinding = _encoder.CreateIoBinding();
-            _owned.Add(_encoderBinding);
-            _encoderBinding.BindInput(EncoderCondInput, Pinned(_cond));
-            _encoderBinding.BindInput(EncoderStateInput, Pinned(_state));
-            _encoderBinding.BindOutput(EncoderContextOutput, Pinned(_context));
-            _encoderBinding.BindOutput(EncoderStateOutput, Pinned(_nextState));
-
-            _denoiserBinding = _denoiser.CreateIoBinding();
-            _owned.Add(_denoiserBinding);
-            _denoiserBinding.BindInput(DenoiserSampleInput, Pinned(_noisy));
-            _denoiserBinding.BindInput(DenoiserStepInput, Pinned(_step));
-            _denoiserBinding.BindInput(DenoiserContextInput, Pinned(_denoiserContext));
-            _denoiserBinding.BindOutput(DenoiserOutput, Pinned(_clean));
+            Allocate(1);
         }
 
-        OrtValue Pinned(float[] buffer)
+        public int MaxBatch => MaxBatchRows;
+
+        /// <summary>Rows the arrays hold now.</summary>
+        public int BatchCapacity => _capacity;
+
+        /// <summary>Arrays for <paramref name="rows"/> rows; earlier bindings (over the old arrays) are released.</summary>
+        void Allocate(int rows)
         {
-            OrtValue v = OrtValue.CreateTensorValueFromMemory(buffer, new long[] { 1, buffer.Length });
-            _owned.Add(v);
+            ReleaseBindings();
+            _capacity = rows;
+            _cond = new float[rows * Manifest.ConditionSize];
+            _state = new float[rows * Manifest.StateSize];
+            _context = new float[rows * Manifest.ContextSize];
+            _nextState = new float[rows * Manifest.StateSize];
+            _noisy = new float[rows * Manifest.SampleSize];
+            _step = new float[rows];
+            _denoiserContext = new float[rows * Manifest.ContextSize];
+            _clean = new float[rows * Manifest.SampleSize];
+            _encoderBindings = new OrtIoBinding[rows + 1];
+            _denoiserBindings = new OrtIoBinding[rows + 1];
+        }
+
+        void ReleaseBindings()
+        {
+            for (int i = _bound.Count - 1; i >= 0; i--) _bound[i].Dispose();
+            _bound.Clear();
+        }
+
+        /// <summary>Makes sure the arrays hold <paramref name="rows"/> rows (growing to at least double, so that a
+        /// rising avatar count reallocates a few times only).</summary>
+        void Reserve(int rows)
+        {
+            if (rows <= _capacity) return;
+            Allocate(Math.Min(MaxBatchRows, Math.Max(rows, 2 * _capacity)));
+        }
+
+        OrtIoBinding EncoderBinding(int rows)
+        {
+            OrtIoBinding b = _encoderBindings[rows];
+            if (b != null) return b;
+            b = _encoder.CreateIoBinding();
+            _bound.Add(b);
+            b.BindInput(EncoderCondInput, Pinned(_cond, rows, Manifest.ConditionSize));
+            b.BindInput(EncoderStateInput, Pinned(_state, rows, Manifest.StateSize));
+            b.BindOutput(EncoderContextOutput, Pinned(_context, rows, Manifest.ContextSize));
+            b.BindOutput(EncoderStateOutput, Pinned(_nextState, rows, Manifest.StateSize));
+            return _encoderBindings[rows] = b;
+        }
+
+        OrtIoBinding DenoiserBinding(int rows)
+        {
+            OrtIoBinding b = _denoiserBindings[rows];
+            if (b != null) return b;
+            b = _denoiser.CreateIoBinding();
+            _bound.Add(b);
+            b.BindInput(DenoiserSampleInput, Pinned(_noisy, rows, Manifest.SampleSize));
+            b.BindInput(DenoiserStepInput, Pinned(_step, rows, 1));
+            b.BindInput(DenoiserContextInput, Pinned(_denoiserContext, rows, Manifest.ContextSize));
+            b.BindOutput(DenoiserOutput, Pinned(_clean, rows, Manifest.SampleSize));
+            return _denoiserBindings[rows] = b;
+        }
+
+        /// <summary>A [rows, width] tensor over the first rows of <paramref name="buffer"/>.</summary>
+        OrtValue Pinned(float[] buffer, int rows, int width)
+        {
+            OrtValue v = OrtValue.CreateTensorValueFromMemory(OrtMemoryInfo.DefaultInstance, new Memory<float>(buffer, 0, rows * width),
+                new long[] { rows, width });
+            _bound.Add(v);
             return v;
         }
 
@@ -188,29 +237,50 @@ namespace EgoMDM.Onnx
                 throw new ModelLoadException($"{role} graph has {s.InputMetadata.Count} inputs ({string.Join(", ", s.InputMetadata.Keys)}), model.md expects {expected}.");
         }
 
-        public void Step(ReadOnlySpan<float> input, ReadOnlySpan<float> state, Span<float> nextState, Span<float> context)
+        public void Step(ReadOnlySpan<float> input, ReadOnlySpan<float> state, Span<float> nextState, Span<float> context) =>
+            StepBatch(1, input, state, nextState, context);
+
+        public void Denoise(ReadOnlySpan<float> noisy, int step, ReadOnlySpan<float> condition, Span<float> clean) =>
+            DenoiseBatch(1, noisy, step, condition, clean);
+
+        /// <summary>One recurrent step of <paramref name="batch"/> packed rows (1..<see cref="MaxBatchRows"/>).</summary>
+        public void StepBatch(int batch, ReadOnlySpan<float> input, ReadOnlySpan<float> state, Span<float> nextState, Span<float> context)
         {
-            input.Slice(0, _cond.Length).CopyTo(_cond);
-            state.Slice(0, _state.Length).CopyTo(_state);
-            _encoder.RunWithBinding(_runOptions, _encoderBinding);
-            _nextState.AsSpan().CopyTo(nextState);
-            _context.AsSpan().CopyTo(context);
+            CheckBatch(batch);
+            Reserve(batch);
+            int inW = Manifest.ConditionSize, stW = Manifest.StateSize, ctxW = Manifest.ContextSize;
+            input.Slice(0, batch * inW).CopyTo(_cond);
+            state.Slice(0, batch * stW).CopyTo(_state);
+            _encoder.RunWithBinding(_runOptions, EncoderBinding(batch));
+            _nextState.AsSpan(0, batch * stW).CopyTo(nextState);
+            _context.AsSpan(0, batch * ctxW).CopyTo(context);
         }
 
-        public void Denoise(ReadOnlySpan<float> noisy, int step, ReadOnlySpan<float> condition, Span<float> clean)
+        /// <summary>One denoiser call of <paramref name="batch"/> packed rows, all at <paramref name="step"/>.</summary>
+        public void DenoiseBatch(int batch, ReadOnlySpan<float> noisy, int step, ReadOnlySpan<float> condition, Span<float> clean)
         {
-            noisy.Slice(0, _noisy.Length).CopyTo(_noisy);
-            condition.Slice(0, _denoiserContext.Length).CopyTo(_denoiserContext);
-            _step[0] = step;
-            _denoiser.RunWithBinding(_runOptions, _denoiserBinding);
-            _clean.AsSpan().CopyTo(clean);
+            CheckBatch(batch);
+            Reserve(batch);
+            int xW = Manifest.SampleSize, ctxW = Manifest.ContextSize;
+            noisy.Slice(0, batch * xW).CopyTo(_noisy);
+            condition.Slice(0, batch * ctxW).CopyTo(_denoiserContext);
+            _step.AsSpan(0, batch).Fill(step);
+            _denoiser.RunWithBinding(_runOptions, DenoiserBinding(batch));
+            _clean.AsSpan(0, batch * xW).CopyTo(clean);
+        }
+
+        static void CheckBatch(int batch)
+        {
+            if (batch < 1 || batch > MaxBatchRows)
+                throw new ArgumentOutOfRangeException(nameof(batch), batch, $"a batch has 1 to {MaxBatchRows} rows");
         }
 
         public void Dispose()
         {
             if (_disposed) return;
             _disposed = true;
-            for (int i = _owned.Count - 1; i >= 0; i--) _owned[i].Dispose();
+            ReleaseBindings();
+            _runOptions.Dispose();
             _encoder.Dispose();
             _denoiser.Dispose();
         }

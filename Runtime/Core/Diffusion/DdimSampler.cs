@@ -45,16 +45,54 @@ namespace EgoMDM.Core
                 int tau = DdimTimesteps.Tau(i, k, trainingSteps);
                 denoiser.Denoise(x, tau, condition, x0);
                 if (i == 0) break;
-                int prev = DdimTimesteps.Tau(i - 1, k, trainingSteps);
-                double a = schedule.SqrtAlphaBar(tau), s = schedule.SqrtOneMinusAlphaBar(tau);
-                double aPrev = schedule.SqrtAlphaBar(prev), sPrev = schedule.SqrtOneMinusAlphaBar(prev);
-                for (int j = 0; j < size; j++)
-                {
-                    double eps = (x[j] - a * x0[j]) / s;
-                    x[j] = (float)(aPrev * x0[j] + sPrev * eps);
-                }
+                Advance(schedule, tau, DdimTimesteps.Tau(i - 1, k, trainingSteps), x, x0);
             }
             return true;
+        }
+
+        /// <summary>
+        /// <see cref="Sample"/> for <paramref name="batch"/> packed rows of an <see cref="IBatchedMotionModel"/>
+        /// (every row at the same step, so each denoiser call serves the whole batch, split at the model's
+        /// <see cref="IBatchedMotionModel.MaxBatch"/>). The rows' arithmetic is <see cref="Sample"/>'s, element for
+        /// element. The caller sizes the buffers (batch x SampleSize, batch x ContextSize).
+        /// </summary>
+        public static void SampleBatch(IBatchedMotionModel model, in DiffusionSchedule schedule, int sampleSteps, int batch,
+            ReadOnlySpan<float> context, Span<float> noiseInOut, Span<float> result)
+        {
+            int n = batch * model.SampleSize;
+            Span<float> x = noiseInOut.Slice(0, n);
+            Span<float> x0 = result.Slice(0, n);
+            int trainingSteps = schedule.Steps;
+            int k = DdimTimesteps.ClampSteps(sampleSteps, trainingSteps);
+            for (int i = k - 1; i >= 0; i--)
+            {
+                int tau = DdimTimesteps.Tau(i, k, trainingSteps);
+                BatchedCalls.Denoise(model, batch, x, tau, context, x0);
+                if (i == 0) break;
+                Advance(schedule, tau, DdimTimesteps.Tau(i - 1, k, trainingSteps), x, x0);
+            }
+        }
+
+        /// <summary>A regression model's single call (x = 0, t = 0) for <paramref name="batch"/> packed rows.</summary>
+        public static void RegressBatch(IBatchedMotionModel model, int batch, ReadOnlySpan<float> context, Span<float> zeroScratch, Span<float> result)
+        {
+            int n = batch * model.SampleSize;
+            zeroScratch.Slice(0, n).Clear();
+            BatchedCalls.Denoise(model, batch, zeroScratch.Slice(0, n), 0, context, result.Slice(0, n));
+        }
+
+        /// <summary>One DDIM update from step <paramref name="tau"/> to <paramref name="prev"/> over any number of
+        /// samples (x and x0 of equal length): eps = (x - sqrt(aB) x0) / sqrt(1 - aB),
+        /// x = sqrt(aB_prev) x0 + sqrt(1 - aB_prev) eps, in double per element.</summary>
+        static void Advance(in DiffusionSchedule schedule, int tau, int prev, Span<float> x, ReadOnlySpan<float> x0)
+        {
+            double a = schedule.SqrtAlphaBar(tau), s = schedule.SqrtOneMinusAlphaBar(tau);
+            double aPrev = schedule.SqrtAlphaBar(prev), sPrev = schedule.SqrtOneMinusAlphaBar(prev);
+            for (int j = 0; j < x.Length; j++)
+            {
+                double eps = (x[j] - a * x0[j]) / s;
+                x[j] = (float)(aPrev * x0[j] + sPrev * eps);
+            }
         }
 
         /// <summary>

@@ -332,34 +332,52 @@ namespace EgoMDM.Core
         /// </summary>
         public int Update(double now)
         {
-            if (!_clockStarted || !IsFinite(now)) return 0;
+            if (!BeginUpdate(now)) return 0;
+            int ran = 0;
+            while (BeginTick(now, ran))
+            {
+                ran++;
+                if (!TickNeedsModel) continue;
+                _sampler.Step(_cond, _sample);
+                EndTick();
+            }
+            return ran;
+        }
+
+        // Update in phases, which BodyTrackerBatch interleaves over many trackers so that the model runs once per
+        // stage for all of them: BeginUpdate, then per tick BeginTick (signals), the model (MotionSampler.Step, or
+        // the batch's call filling Sampler and ModelSample) and EndTick (foot plant, decode or its request).
+
+        /// <summary>The start of <see cref="Update"/>: false when no tick can run (no clock, a non-finite time).
+        /// Completes last frame's requests and skips ticks when too far behind.</summary>
+        internal bool BeginUpdate(double now)
+        {
+            if (!_clockStarted || !IsFinite(now)) return false;
             // A caller that never completed the last frame's requests still gets every pose, in order.
             CompletePendingInline();
             // In double: a wild timestamp must not overflow the tick arithmetic into an endless loop.
             double due = System.Math.Floor((now - _clock.origin) * TickClock.Rate + 1e-9) - _clock.nextIndex + 1;
             if (due > _settings.maxCatchUpTicks)
             {
-                if (!(due < MaxTickIndex)) return 0;
+                if (!(due < MaxTickIndex)) return false;
                 long skip = (long)due - 1;
                 _clock.nextIndex += skip;
                 _counters.skippedTicks += skip;
                 ResetContinuity();
             }
-            int ran = 0;
-            while (ran <= _settings.maxCatchUpTicks && _clock.TryAdvance(now, out double t))
-            {
-                RunTick(t);
-                ran++;
-            }
-            return ran;
+            return true;
         }
 
-        /// <summary>Tick indices stay exact in double arithmetic below 2^52 (about 2.4 million years at 60 Hz).</summary>
-        const double MaxTickIndex = 4503599627370496.0;
-
-        void RunTick(double t)
+        /// <summary>Starts the next tick due at <paramref name="now"/> (<paramref name="ran"/> ticks already ran in this
+        /// update); false when none is due. A tick without a head is held and complete at once; otherwise
+        /// <see cref="TickNeedsModel"/> is true, the condition is built and <see cref="EndTick"/> must follow the
+        /// model.</summary>
+        internal bool BeginTick(double now, int ran)
         {
-            long t0 = Stopwatch.GetTimestamp();
+            if (ran > _settings.maxCatchUpTicks || !_clock.TryAdvance(now, out double t)) return false;
+            _tick.time = t;
+            _tick.start = Stopwatch.GetTimestamp();
+            _tick.needsModel = false;
             _counters.ticks++;
             _resampler.SampleAll(t, out DevicePose head, out DevicePose left, out DevicePose right);
             bool headOk = head.isTracked && Present(0, t) && !_invalidNextTick[0];
@@ -373,8 +391,8 @@ namespace EgoMDM.Core
                 _counters.heldTicks++;
                 _headLost = true;
                 HoldPose(t);
-                _timings = new TickTimings { signals = Stopwatch.GetTimestamp() - t0 };
-                return;
+                _timings = new TickTimings { signals = Stopwatch.GetTimestamp() - _tick.start };
+                return true;
             }
             if (_headLost)
             {
@@ -388,40 +406,73 @@ namespace EgoMDM.Core
                 _sampler.ResetState();
                 ResetContinuity();
             }
-            _signals.Build(head, left, right, _bodyFeatures, _cond, out CanonicalFrame frame);
-            long t1 = Stopwatch.GetTimestamp();
+            _signals.Build(head, left, right, _bodyFeatures, _cond, out _tick.frame);
+            _tick.head = head;
+            _tick.left = left;
+            _tick.right = right;
+            _tick.signals = Stopwatch.GetTimestamp() - _tick.start;
+            _tick.needsModel = true;
+            return true;
+        }
 
-            _sampler.Step(_cond, _sample);
+        /// <summary>Whether the tick begun last waits for the model (its condition is <see cref="ModelCondition"/>).</summary>
+        internal bool TickNeedsModel => _tick.needsModel;
+        /// <summary>The begun tick's condition (69 floats), the model's input.</summary>
+        internal ReadOnlySpan<float> ModelCondition => _cond;
+        /// <summary>Where the model's de-normalised sample goes (125 floats) before <see cref="EndTick"/>.</summary>
+        internal Span<float> ModelSample => _sample;
+
+        /// <summary>Ends the begun tick with the sample in <see cref="ModelSample"/>: foot plant, then the pose or its
+        /// decode request. Model timings are the sampler's last ones.</summary>
+        internal void EndTick()
+        {
+            if (!_tick.needsModel) return;
+            _tick.needsModel = false;
             long t2 = Stopwatch.GetTimestamp();
-
+            double t = _tick.time;
             Array.Copy(_sample, _planted, SampleLayout.Size);
-            _planter.Apply(_planted, frame, _settings.ik.SanitizedFootPlantWeight);
+            _planter.Apply(_planted, _tick.frame, _settings.ik.SanitizedFootPlantWeight);
             if (_deferDecode)
             {
                 ref PendingTick slot = ref AppendPending(t);
                 slot.request.SetSample(_planted);
-                slot.request.frame = frame;
-                slot.request.head = head;
-                slot.request.left = left;
-                slot.request.right = right;
+                slot.request.frame = _tick.frame;
+                slot.request.head = _tick.head;
+                slot.request.left = _tick.left;
+                slot.request.right = _tick.right;
                 slot.request.shape = _settings.shape;
                 slot.request.ik = _settings.ik;
             }
             else
             {
                 BodyPose pose = default;
-                PoseDecoder.Decode(_planted, frame, head, left, right, _settings.shape, _settings.ik, ref pose);
+                PoseDecoder.Decode(_planted, _tick.frame, _tick.head, _tick.left, _tick.right, _settings.shape, _settings.ik, ref pose);
                 PushPose(pose, t);
             }
             long t3 = Stopwatch.GetTimestamp();
             _timings = new TickTimings
             {
-                signals = t1 - t0,
+                signals = _tick.signals,
                 encoder = _sampler.LastEncoderTicks,
                 denoiser = _sampler.LastDenoiserTicks,
                 decode = t3 - t2,
             };
         }
+
+        /// <summary>Tick indices stay exact in double arithmetic below 2^52 (about 2.4 million years at 60 Hz).</summary>
+        const double MaxTickIndex = 4503599627370496.0;
+
+        /// <summary>A tick between <see cref="BeginTick"/> and <see cref="EndTick"/>.</summary>
+        struct TickInProgress
+        {
+            public double time;
+            public long start, signals;
+            public bool needsModel;
+            public CanonicalFrame frame;
+            public DevicePose head, left, right;
+        }
+
+        TickInProgress _tick;
 
         /// <summary>What depends on the previous tick's signals: velocities and the planted feet.</summary>
         void ResetContinuity()

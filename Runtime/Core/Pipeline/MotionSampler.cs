@@ -62,17 +62,7 @@ namespace EgoMDM.Core
         {
             if (encoder == null) throw new ArgumentNullException(nameof(encoder));
             if (denoiser == null) throw new ArgumentNullException(nameof(denoiser));
-            if (info == null) throw new ArgumentNullException(nameof(info));
-            if (encoder.InputSize != ConditionLayout.Size)
-                throw new ArgumentException($"encoder takes {encoder.InputSize} condition floats, the signals give {ConditionLayout.Size}");
-            if (denoiser.SampleSize != SampleLayoutSize)
-                throw new ArgumentException($"denoiser produces {denoiser.SampleSize} sample floats, the decoder reads {SampleLayoutSize}");
-            if (denoiser.ConditionSize != encoder.ContextSize)
-                throw new ArgumentException($"denoiser expects a context of {denoiser.ConditionSize} floats, the encoder gives {encoder.ContextSize}");
-            if (encoder.StateSize <= 0)
-                throw new ArgumentException("encoder state size must be positive");
-            if (info.SampleMean == null || info.SampleStd == null || info.SampleMean.Length != SampleLayoutSize || info.SampleStd.Length != SampleLayoutSize)
-                throw new ArgumentException($"sample mean and std need {SampleLayoutSize} values each");
+            Validate(encoder.InputSize, encoder.StateSize, encoder.ContextSize, denoiser.ConditionSize, denoiser.SampleSize, info);
             _encoder = encoder;
             _denoiser = denoiser;
             _info = info;
@@ -91,6 +81,25 @@ namespace EgoMDM.Core
 
         /// <summary>The 125 floats of model.md's sample layout.</summary>
         public const int SampleLayoutSize = 125;
+
+        /// <summary>Refuses (ArgumentException) sizes that do not fit together or the contract, and normalisation
+        /// tables of the wrong length: the checks of the constructor, also made by <see cref="BodyTrackerBatch"/>.</summary>
+        internal static void Validate(int inputSize, int stateSize, int contextSize, int denoiserContextSize, int sampleSize, MotionModelInfo info)
+        {
+            if (info == null) throw new ArgumentNullException(nameof(info));
+            if (inputSize != ConditionLayout.Size)
+                throw new ArgumentException($"encoder takes {inputSize} condition floats, the signals give {ConditionLayout.Size}");
+            if (sampleSize != SampleLayoutSize)
+                throw new ArgumentException($"denoiser produces {sampleSize} sample floats, the decoder reads {SampleLayoutSize}");
+            if (denoiserContextSize != contextSize)
+                throw new ArgumentException($"denoiser expects a context of {denoiserContextSize} floats, the encoder gives {contextSize}");
+            if (stateSize <= 0)
+                throw new ArgumentException("encoder state size must be positive");
+            if (info.SampleMean == null || info.SampleStd == null || info.SampleMean.Length != SampleLayoutSize || info.SampleStd.Length != SampleLayoutSize)
+                throw new ArgumentException($"sample mean and std need {SampleLayoutSize} values each");
+        }
+
+        internal ref readonly DiffusionSchedule Schedule => ref _schedule;
 
         /// <summary>Recurrent state back to zeros (a teleport). The noise stream continues.</summary>
         public void ResetState()
@@ -125,16 +134,10 @@ namespace EgoMDM.Core
         {
             long t0 = System.Diagnostics.Stopwatch.GetTimestamp();
             _encoder.Step(condition, _state, _nextState, _context);
-            bool stateFinite = AllFinite(_nextState) && AllFinite(_context);
-            if (stateFinite) _nextState.AsSpan().CopyTo(_state);
-            else { Array.Clear(_state, 0, _state.Length); Array.Clear(_context, 0, _context.Length); }
+            AcceptEncoderOutput(_nextState, _context);
             long t1 = System.Diagnostics.Stopwatch.GetTimestamp();
 
-            // The noise is drawn for every tick, also for regression models, so that switching modes or K does
-            // not shift the stream relative to the trainer's frame index.
-            DdimSampler.FillNoise(ref _rng, _freshNoise);
-            MixCoherentNoise();
-            _coherentNoise.AsSpan().CopyTo(_noise); // DDIM overwrites its noise buffer with x_t
+            DrawInitialNoise(_noise);
             if (_info.Mode == MotionModelMode.Regression)
                 DdimSampler.Regress(_denoiser, _context, _noise, _normalised);
             else
@@ -142,7 +145,34 @@ namespace EgoMDM.Core
             long t2 = System.Diagnostics.Stopwatch.GetTimestamp();
             LastEncoderTicks = t1 - t0;
             LastDenoiserTicks = t2 - t1;
+            Finish(_normalised, sample);
+        }
 
+        // The three phases of Step, which BodyTrackerBatch runs around one batched call per stage for many samplers.
+
+        /// <summary>Takes the encoder's output as the new state; a non-finite state or context resets the state to
+        /// zeros and clears <paramref name="context"/> (in place: the denoiser reads it next).</summary>
+        internal void AcceptEncoderOutput(ReadOnlySpan<float> nextState, Span<float> context)
+        {
+            if (AllFinite(nextState) && AllFinite(context)) nextState.CopyTo(_state);
+            else { Array.Clear(_state, 0, _state.Length); context.Clear(); }
+        }
+
+        /// <summary>Draws this tick's noise (for every tick, also for regression models, so that switching modes or
+        /// K does not shift the stream relative to the trainer's frame index) and writes the initial DDIM noise to
+        /// <paramref name="x"/>, which sampling then overwrites with x_t.</summary>
+        internal void DrawInitialNoise(Span<float> x)
+        {
+            DdimSampler.FillNoise(ref _rng, _freshNoise);
+            MixCoherentNoise();
+            _coherentNoise.AsSpan().CopyTo(x);
+        }
+
+        /// <summary>Keeps the normalised x0 (<see cref="LastNormalisedSample"/>) and writes the de-normalised sample; a
+        /// non-finite output becomes the normalisation mean (the average pose).</summary>
+        internal void Finish(ReadOnlySpan<float> normalised, Span<float> sample)
+        {
+            normalised.Slice(0, SampleLayoutSize).CopyTo(_normalised);
             float[] mean = _info.SampleMean, std = _info.SampleStd;
             for (int i = 0; i < SampleLayoutSize; i++)
             {
@@ -166,7 +196,7 @@ namespace EgoMDM.Core
                 _coherentNoise[i] = keep * _coherentNoise[i] + fresh * _freshNoise[i];
         }
 
-        static bool AllFinite(float[] a)
+        static bool AllFinite(ReadOnlySpan<float> a)
         {
             for (int i = 0; i < a.Length; i++) if (!float.IsFinite(a[i])) return false;
             return true;
