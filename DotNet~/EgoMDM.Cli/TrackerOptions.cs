@@ -41,7 +41,10 @@ namespace EgoMDM.Cli
             LegSoftness = cl.Float(verb, "leg-softness", LimbSettings.DefaultLegSoftness, 0f, LimbSettings.MaxSoftness),
         };
 
-        public BodyTracker CreateTracker(OnnxMotionModel model)
+        public BodyTracker CreateTracker(OnnxMotionModel model) => new BodyTracker(model, model, model.Info, CreateSettings(model));
+
+        /// <summary>The tracker settings these options describe (also for a <see cref="BodyTrackerBatch"/>'s avatars).</summary>
+        public BodyTrackerSettings CreateSettings(OnnxMotionModel model)
         {
             var settings = BodyTrackerSettings.Default;
             settings.samplingSteps = Steps > 0 ? Steps : model.Info.DefaultSamplingSteps;
@@ -50,7 +53,7 @@ namespace EgoMDM.Cli
             settings.ik.footPlantWeight = FootPlant;
             settings.ik.leftLeg.softness = LegSoftness;
             settings.ik.rightLeg.softness = LegSoftness;
-            return new BodyTracker(model, model, model.Info, settings);
+            return settings;
         }
 
         public int EffectiveSteps(OnnxMotionModel model) =>

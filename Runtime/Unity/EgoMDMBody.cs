@@ -63,7 +63,6 @@ namespace EgoMDM
 
         IDeviceSource m_DeviceSource;
         IDeviceSource m_ActiveSource;
-        SentisMotionModel m_Model;
         BodyTracker m_Tracker;
         HumanoidDriver m_Driver;
         Animator m_BuiltMannequin;
@@ -205,29 +204,25 @@ namespace EgoMDM
         {
             if (!m_Ready) return;
             Tick(time);
+            // One avatar alone: its tracker runs through the shared model as a batch of one.
+            m_Tracker.Update(time);
             PoseDecodeScheduler.RunOne(this);
         }
 
         bool TryStart(out string error)
         {
             if (!ModelDescription.TryRead(m_ModelManifest, out ModelDescription description, out error)) return false;
-            if (!SentisMotionModel.TryCreate(m_EncoderModel, m_DenoiserModel, description.layout, m_InferenceDevice, out m_Model, out error))
-                return false;
             if (!m_Settings.TryGetUserShape(out m_UserShape, out string heightError))
             {
                 error = $"the user's height in the settings is refused ({heightError}); enter 0 for the default body.";
                 return false;
             }
-            try
-            {
-                BodyTrackerSettings ts = m_Settings.ToTrackerSettings();
-                m_Tracker = new BodyTracker(m_Model, m_Model, description.info, ts) { DeferDecode = true };
-            }
-            catch (ArgumentException e)
-            {
-                error = $"the model does not fit the pipeline ({e.Message}).";
+            // The tracker is a slot of the batch of every avatar on this model (PoseDecodeScheduler, InferenceGroup).
+            if (!PoseDecodeScheduler.Join(this, m_EncoderModel, m_DenoiserModel, m_ModelManifest, description, m_InferenceDevice,
+                    m_Settings.ToTrackerSettings(), out m_Tracker, out error))
                 return false;
-            }
+            m_Registered = true;
+            m_Tracker.DeferDecode = true;
             Animator target = m_Animator;
             if (target == null)
             {
@@ -253,8 +248,6 @@ namespace EgoMDM
             m_LastTime = double.NaN;
             m_WarnedSource = m_WarnedPose = false;
             m_Calibrating = false;
-            PoseDecodeScheduler.Register(this);
-            m_Registered = true;
             m_Ready = true;
             return true;
         }
@@ -262,12 +255,10 @@ namespace EgoMDM
         void Stop()
         {
             m_Ready = false;
-            if (m_Registered) PoseDecodeScheduler.Unregister(this);
+            if (m_Registered) PoseDecodeScheduler.Leave(this);
             m_Registered = false;
             m_Driver?.Dispose();
             m_Driver = null;
-            m_Model?.Dispose();
-            m_Model = null;
             m_Tracker = null;
             m_ActiveSource = null;
             if (m_BuiltMannequin != null) Destroy(m_BuiltMannequin.gameObject);
@@ -298,9 +289,16 @@ namespace EgoMDM
                 m_Tracker.AddSample(device, sample);
                 if (device == Device.Head && m_Calibrating) CalibrationStep(sample);
             }
-            m_Tracker.Update(time);
+            // The ticks themselves run in the scheduler's batch (LateUpdate) or in Evaluate.
             m_LastTime = time;
         }
+
+        /// <summary>The devices' time of this frame's readings (NaN before the first): the time the batch runs this
+        /// avatar's ticks to.</summary>
+        internal double frameTime => m_LastTime;
+
+        /// <summary>This avatar's batch and slot while it runs (null, -1 otherwise).</summary>
+        internal (InferenceGroup group, int slot) inferenceSlot { get; set; } = (null, -1);
 
         /// <summary>Copies this frame's decode requests into <paramref name="destination"/>; returns how many.</summary>
         internal int CollectRequests(Span<DecodeRequest> destination)

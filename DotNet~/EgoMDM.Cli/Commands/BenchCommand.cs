@@ -1,6 +1,9 @@
 using System;
+using System.Collections.Generic;
 using System.Diagnostics;
 using System.Globalization;
+using System.IO;
+using System.Text;
 using EgoMDM.Core;
 using EgoMDM.Onnx;
 using Spectre.Console;
@@ -8,100 +11,123 @@ using Spectre.Console;
 namespace EgoMDM.Cli
 {
     /// <summary>
-    /// `egomdm bench`: per-frame latency of the whole pipeline on one thread, split by stage, and managed bytes
-    /// allocated per frame in steady state. Devices follow a synthetic walk at 60 Hz so every frame runs exactly
-    /// one tick per avatar; each avatar has its own tracker and model instance, as in a game.
+    /// `egomdm bench`: per-frame latency of the whole pipeline on one thread for N avatars, run both ways in the same
+    /// process on the same model: one by one (a tracker per avatar, each tick its own recurrent step and K denoiser
+    /// calls of one row) and batched (<see cref="BodyTrackerBatch"/>: one recurrent step and K denoiser calls of N
+    /// rows per frame). Per frame and per avatar, median and p99, stage split, managed bytes per frame in steady
+    /// state. Devices follow a synthetic walk at 60 Hz so every frame runs exactly one tick per avatar. ONNX Runtime
+    /// runs on one intra-op thread (OnnxMotionModel). `--avatars-curve` repeats it for 1, 2, 4, ... avatars and
+    /// `--png` plots the curve.
     /// </summary>
     public static class BenchCommand
     {
         public const string Usage =
-            "usage: egomdm bench [--steps K] [--avatars N] [--frames F] [--warmup W] [--json] [--model DIR]\n\n" +
-            "Measures one thread running N avatars: per-frame latency p50/p90/p99 of the whole pipeline and of its\n" +
-            "stages (recurrent step, denoiser x K, decode + IK), and managed bytes allocated per frame.\n\n" +
-            "  --avatars N     avatars updated each frame (default 1)\n" +
-            "  --frames F      measured frames (default 1200 = 20 s at 60 Hz)\n" +
-            "  --warmup W      frames run before measuring (default 240)\n" +
-            "  --json          print JSON instead of the table\n" +
+            "usage: egomdm bench [--avatars N | --avatars-curve [--max-avatars M]] [--png FILE.png] [--steps K]\n" +
+            "                    [--frames F] [--warmup W] [--json] [--model DIR]\n\n" +
+            "Measures one thread running N avatars, one by one and batched (one recurrent step and K denoiser calls\n" +
+            "for all avatars), in the same run: per-frame and per-avatar latency (median, p99), the stages (recurrent\n" +
+            "step, denoiser x K, decode + IK) and managed bytes allocated per frame. ONNX Runtime uses one thread.\n\n" +
+            "  --avatars N       avatars updated each frame (default 1)\n" +
+            "  --avatars-curve   measure 1, 2, 4, ... up to --max-avatars (default 128) avatars\n" +
+            "  --png FILE.png    with --avatars-curve: plot milliseconds per frame against avatars\n" +
+            "  --frames F        measured frames (default 1200 = 20 s at 60 Hz; 300 per point of a curve)\n" +
+            "  --warmup W        frames run before measuring (default 240; 60 per point of a curve)\n" +
+            "  --json            print JSON instead of the table\n" +
             TrackerOptions.Help;
+
+        /// <summary>What one mode measured for one avatar count.</summary>
+        public sealed class Result
+        {
+            public string Mode;
+            public int Avatars;
+            public double[] Total, Encoder, Denoiser, Decode;
+            public double BytesPerFrame;
+            public int Collections;
+
+            public double FrameP50 => Percentile(Sorted(Total), 50);
+            public double FrameP99 => Percentile(Sorted(Total), 99);
+        }
 
         public static int Run(string[] args)
         {
-            CommandLine cl = CommandLine.Parse("bench", args, 1, TrackerOptions.With("avatars", "frames", "warmup"), new[] { "json" });
+            CommandLine cl = CommandLine.Parse("bench", args, 1, TrackerOptions.With("avatars", "frames", "warmup", "max-avatars", "png"),
+                new[] { "json", "avatars-curve" });
             if (cl.Help) { Console.Out.Write(Usage); return ExitCode.Ok; }
             if (cl.Positionals.Count != 0) throw CliError.Usage($"bench: unexpected argument '{cl.Positionals[0]}'.\n" + Usage);
             TrackerOptions opt = TrackerOptions.From("bench", cl);
+            bool curve = cl.Flag("avatars-curve");
+            string png = cl.String("png");
+            if (png != null && !curve) throw CliError.Usage("bench: --png plots a curve; add --avatars-curve.\n" + Usage);
+            if (curve && cl.String("avatars") != null) throw CliError.Usage("bench: --avatars and --avatars-curve exclude each other.\n" + Usage);
             int avatars = cl.Int("bench", "avatars", 1, 1, 256);
-            int frames = cl.Int("bench", "frames", 1200, 10, 1_000_000);
-            int warmup = cl.Int("bench", "warmup", 240, 0, 1_000_000);
+            int maxAvatars = cl.Int("bench", "max-avatars", 128, 1, 256);
+            int frames = cl.Int("bench", "frames", curve ? 300 : 1200, 10, 1_000_000);
+            int warmup = cl.Int("bench", "warmup", curve ? 60 : 240, 0, 1_000_000);
+            if (png != null) OverwriteGuard.Check("bench", new[] { ("--png", png) }, OverwriteGuard.ModelFiles(ModelLoader.FolderOf(opt.Model)));
 
-            var models = new OnnxMotionModel[avatars];
+            using OnnxMotionModel model = ModelLoader.Load(opt.Model);
+            int k = opt.EffectiveSteps(model);
+            var counts = new List<int>();
+            if (curve) for (int n = 1; n <= maxAvatars; n *= 2) counts.Add(n);
+            else counts.Add(avatars);
+            var results = new List<(Result oneByOne, Result batched)>();
+            foreach (int n in counts)
+                results.Add((Measure(model, opt, n, false, frames, warmup), Measure(model, opt, n, true, frames, warmup)));
+
+            if (cl.Flag("json")) Console.Out.WriteLine(Json(results, k, frames, curve));
+            else Terminal.Out().Write(curve ? CurveTable(results, k, frames) : StageTable(results[0], k, frames));
+            if (png != null)
+            {
+                BenchPlot.Write(png, results, $"egomdm bench: ms per frame, one thread, K = {k}");
+                Console.Out.WriteLine($"{png}: curve");
+            }
+            return ExitCode.Ok;
+        }
+
+        /// <summary>Runs <paramref name="avatars"/> avatars one way; the trackers are made before the warm-up.</summary>
+        public static Result Measure(OnnxMotionModel model, TrackerOptions opt, int avatars, bool batched, int frames, int warmup)
+        {
             var trackers = new BodyTracker[avatars];
-            try
+            BodyTrackerBatch batch = null;
+            if (batched)
             {
-                for (int a = 0; a < avatars; a++)
-                {
-                    models[a] = ModelLoader.Load(opt.Model);
-                    trackers[a] = opt.CreateTracker(models[a]);
-                }
-                var total = new double[frames];
-                var encoder = new double[frames];
-                var denoiser = new double[frames];
-                var decode = new double[frames];
-                var poses = new BodyPose[avatars];
-                int frame = 0;
-                for (int i = 0; i < warmup; i++) Frame(trackers, poses, frame++, null);
-                int gen0 = GC.CollectionCount(0);
-                long before = GC.GetAllocatedBytesForCurrentThread();
-                var split = new double[3];
-                for (int i = 0; i < frames; i++)
-                {
-                    long t0 = Stopwatch.GetTimestamp();
-                    Frame(trackers, poses, frame++, split);
-                    total[i] = Ms(Stopwatch.GetTimestamp() - t0);
-                    encoder[i] = split[0]; denoiser[i] = split[1]; decode[i] = split[2];
-                }
-                long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
-                int collections = GC.CollectionCount(0) - gen0;
-                double bytesPerFrame = allocated / (double)frames;
-                int k = opt.EffectiveSteps(models[0]);
-                if (cl.Flag("json"))
-                {
-                    Console.Out.WriteLine(FormattableString.Invariant(
-                        $"{{\"avatars\": {avatars}, \"steps\": {k}, \"frames\": {frames}, \"threads\": 1, \"bytes_per_frame\": {bytesPerFrame:0.###}, \"gen0_collections\": {collections}, ") +
-                        Stage("total", total) + ", " + Stage("recurrent", encoder) + ", " + Stage("denoiser", denoiser) + ", " +
-                        Stage("decode_ik", decode) + "}");
-                }
-                else
-                {
-                    var table = new Table().Border(TableBorder.Rounded);
-                    table.Title = new TableTitle($"egomdm bench: {avatars} avatar(s), K = {k}, one thread, {frames} frames");
-                    table.AddColumn("stage (ms per frame)");
-                    foreach (string h in new[] { "p50", "p90", "p99", "mean", "max" }) table.AddColumn(new TableColumn(h).RightAligned());
-                    AddRow(table, "recurrent step", encoder);
-                    AddRow(table, $"denoiser x {k}", denoiser);
-                    AddRow(table, "decode + IK (+ signals)", decode);
-                    AddRow(table, "[bold]whole frame[/]", total);
-                    table.Caption = new TableTitle(FormattableString.Invariant(
-                        $"managed allocation {bytesPerFrame:0.##} bytes/frame, {collections} gen-0 GCs; {Environment.ProcessorCount} cores, {RuntimeLabel()}"));
-                    Terminal.Out().Write(table);
-                }
-                return ExitCode.Ok;
+                batch = new BodyTrackerBatch(model, model.Info, avatars);
+                for (int a = 0; a < avatars; a++) trackers[a] = batch[batch.Join(opt.CreateSettings(model))];
             }
-            finally
+            else
+                for (int a = 0; a < avatars; a++) trackers[a] = opt.CreateTracker(model);
+            var r = new Result
             {
-                foreach (OnnxMotionModel m in models) m?.Dispose();
+                Mode = batched ? "batched" : "one by one", Avatars = avatars,
+                Total = new double[frames], Encoder = new double[frames], Denoiser = new double[frames], Decode = new double[frames],
+            };
+            var poses = new BodyPose[avatars];
+            var split = new double[3];
+            int frame = 0;
+            for (int i = 0; i < warmup; i++) Frame(trackers, batch, poses, frame++, split);
+            int gen0 = GC.CollectionCount(0);
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            for (int i = 0; i < frames; i++)
+            {
+                long t0 = Stopwatch.GetTimestamp();
+                Frame(trackers, batch, poses, frame++, split);
+                r.Total[i] = Ms(Stopwatch.GetTimestamp() - t0);
+                r.Encoder[i] = split[0]; r.Denoiser[i] = split[1]; r.Decode[i] = split[2];
             }
+            r.BytesPerFrame = (GC.GetAllocatedBytesForCurrentThread() - before) / (double)frames;
+            r.Collections = GC.CollectionCount(0) - gen0;
+            return r;
         }
 
         static string RuntimeLabel() => System.Runtime.InteropServices.RuntimeInformation.FrameworkDescription;
 
         static double Ms(long ticks) => ticks * 1000.0 / Stopwatch.Frequency;
 
-        // One 60 Hz frame: each avatar gets this frame's three samples, runs its tick and samples its display pose.
-        static void Frame(BodyTracker[] trackers, BodyPose[] poses, int frame, double[] split)
+        // One 60 Hz frame: each avatar gets this frame's three samples, runs its tick (alone, or all at once in the
+        // batch) and samples its display pose.
+        static void Frame(BodyTracker[] trackers, BodyTrackerBatch batch, BodyPose[] poses, int frame, double[] split)
         {
             double t = frame / 60.0;
-            double enc = 0, den = 0, dec = 0;
             for (int a = 0; a < trackers.Length; a++)
             {
                 BodyTracker tr = trackers[a];
@@ -112,15 +138,82 @@ namespace EgoMDM.Cli
                 tr.AddSample(Device.Head, new DevicePose(head, yaw, true, t));
                 tr.AddSample(Device.LeftController, new DevicePose(head + yaw * new Vec3(-0.25f, -0.45f + 0.2f * s, 0.3f), yaw, true, t));
                 tr.AddSample(Device.RightController, new DevicePose(head + yaw * new Vec3(0.25f, -0.45f - 0.2f * s, 0.3f), yaw, true, t));
-                tr.Update(t);
-                tr.Sample(t - 1.0 / 60.0, ref poses[a]);
-                TickTimings tt = tr.LastTimings;
+                if (batch == null) tr.Update(t);
+            }
+            batch?.Update(t);
+            double enc = 0, den = 0, dec = 0;
+            for (int a = 0; a < trackers.Length; a++)
+            {
+                trackers[a].Sample(t - 1.0 / 60.0, ref poses[a]);
+                TickTimings tt = trackers[a].LastTimings;
                 enc += Ms(tt.encoder);
                 den += Ms(tt.denoiser);
                 dec += Ms(tt.decode + tt.signals);
             }
-            if (split != null) { split[0] = enc; split[1] = den; split[2] = dec; }
+            split[0] = enc; split[1] = den; split[2] = dec;
         }
+
+        static Table StageTable((Result oneByOne, Result batched) r, int k, int frames)
+        {
+            var table = new Table().Border(TableBorder.Rounded);
+            table.Title = new TableTitle($"egomdm bench: {r.batched.Avatars} avatar(s), K = {k}, one thread, {frames} frames");
+            table.AddColumn("ms per frame");
+            foreach (string h in new[] { "p50", "p90", "p99", "mean", "max" }) table.AddColumn(new TableColumn(h).RightAligned());
+            foreach (Result m in new[] { r.oneByOne, r.batched })
+            {
+                table.AddRow($"[bold]{m.Mode}[/]", "", "", "", "", "");
+                AddRow(table, "  recurrent step", m.Encoder);
+                AddRow(table, $"  denoiser x {k}", m.Denoiser);
+                AddRow(table, "  decode + IK (+ signals)", m.Decode);
+                AddRow(table, "  whole frame", m.Total);
+                if (m.Avatars > 1) AddRow(table, "  per avatar", Scaled(m.Total, 1.0 / m.Avatars));
+            }
+            table.Caption = new TableTitle(FormattableString.Invariant(
+                $"managed allocation {r.oneByOne.BytesPerFrame:0.##} (one by one) and {r.batched.BytesPerFrame:0.##} (batched) bytes/frame; {Environment.ProcessorCount} cores, {RuntimeLabel()}"));
+            return table;
+        }
+
+        static Table CurveTable(List<(Result oneByOne, Result batched)> results, int k, int frames)
+        {
+            var table = new Table().Border(TableBorder.Rounded);
+            table.Title = new TableTitle($"egomdm bench --avatars-curve: K = {k}, one thread, {frames} frames a point");
+            foreach (string h in new[] { "avatars", "one by one p50", "p99", "per avatar p50", "batched p50", "p99", "per avatar p50", "speed-up", "bytes/frame" })
+                table.AddColumn(new TableColumn(h).RightAligned());
+            foreach ((Result o, Result b) in results)
+                table.AddRow(b.Avatars.ToString(CultureInfo.InvariantCulture), F(o.FrameP50), F(o.FrameP99), F(o.FrameP50 / o.Avatars),
+                    F(b.FrameP50), F(b.FrameP99), F(b.FrameP50 / b.Avatars), (o.FrameP50 / b.FrameP50).ToString("0.0", CultureInfo.InvariantCulture) + "x",
+                    FormattableString.Invariant($"{o.BytesPerFrame:0} / {b.BytesPerFrame:0}"));
+            table.Caption = new TableTitle($"ms per frame; bytes/frame one by one / batched; {Environment.ProcessorCount} cores, {RuntimeLabel()}");
+            return table;
+        }
+
+        static double[] Scaled(double[] v, double f)
+        {
+            var s = new double[v.Length];
+            for (int i = 0; i < v.Length; i++) s[i] = v[i] * f;
+            return s;
+        }
+
+        static string Json(List<(Result oneByOne, Result batched)> results, int k, int frames, bool curve)
+        {
+            var sb = new StringBuilder();
+            var points = new List<string>();
+            foreach ((Result o, Result b) in results) points.Add(PointJson(b, o));
+            if (curve)
+                return FormattableString.Invariant($"{{\"steps\": {k}, \"frames\": {frames}, \"threads\": 1, \"curve\": [") + string.Join(", ", points) + "]}";
+            // The top level is the batched run (the runtime's path), with both modes beside it.
+            (Result one, Result batched) = results[0];
+            return FormattableString.Invariant($"{{\"avatars\": {batched.Avatars}, \"steps\": {k}, \"frames\": {frames}, \"threads\": 1, ") +
+                ModeFields(batched) + ", \"batched\": {" + ModeFields(batched) + "}, \"one_by_one\": {" + ModeFields(one) + "}}";
+        }
+
+        static string PointJson(Result b, Result o) =>
+            FormattableString.Invariant($"{{\"avatars\": {b.Avatars}, \"batched\": {{") + ModeFields(b) + "}, \"one_by_one\": {" + ModeFields(o) + "}}";
+
+        static string ModeFields(Result m) =>
+            FormattableString.Invariant($"\"bytes_per_frame\": {m.BytesPerFrame:0.###}, \"gen0_collections\": {m.Collections}, ") +
+            Stage("total", m.Total) + ", " + Stage("per_avatar", Scaled(m.Total, 1.0 / m.Avatars)) + ", " + Stage("recurrent", m.Encoder) + ", " +
+            Stage("denoiser", m.Denoiser) + ", " + Stage("decode_ik", m.Decode);
 
         static double Percentile(double[] sorted, double p)
         {

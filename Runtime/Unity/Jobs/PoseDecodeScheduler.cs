@@ -3,15 +3,22 @@ using System.Collections.Generic;
 using EgoMDM.Core;
 using Unity.Collections;
 using Unity.Jobs;
+using UnityEngine;
+#if EGOMDM_INFERENCE_ENGINE
+using Unity.InferenceEngine;
+#else
+using Unity.Sentis;
+#endif
 
 namespace EgoMDM
 {
     /// <summary>
-    /// The scene-wide half of a frame: after every avatar has run its ticks (inference, in its Update), the first
-    /// avatar's LateUpdate collects every enabled avatar's pending decode requests into one persistent
-    /// NativeArray, schedules one <see cref="DecodePosesJob"/> over all of them, completes it (the frame's only
-    /// sync point) and hands each avatar its poses to write. Arrays grow when avatars register, never per frame.
-    /// Main thread only.
+    /// The scene-wide half of a frame: after every avatar has read its devices (in its Update), the first avatar's
+    /// LateUpdate runs the inference of all avatars that share a model as one batch (<see cref="InferenceGroup"/>:
+    /// one recurrent step and K denoiser calls for all of them), then collects every enabled avatar's pending
+    /// decode requests into one persistent NativeArray, schedules one <see cref="DecodePosesJob"/> over all of
+    /// them, completes it (the frame's only sync point) and hands each avatar its poses to write. Arrays grow when
+    /// avatars join, never per frame. Main thread only.
     /// </summary>
     public static class PoseDecodeScheduler
     {
@@ -20,6 +27,7 @@ namespace EgoMDM
         const int InnerLoopBatch = 1;
 
         static readonly List<EgoMDMBody> s_Bodies = new List<EgoMDMBody>();
+        static readonly List<InferenceGroup> s_Groups = new List<InferenceGroup>();
         static readonly List<int> s_Counts = new List<int>();
         static NativeArray<DecodeRequest> s_Requests;
         static NativeArray<BodyPose> s_Poses;
@@ -27,6 +35,53 @@ namespace EgoMDM
 
         /// <summary>Avatars taking part.</summary>
         public static int Count => s_Bodies.Count;
+
+        /// <summary>
+        /// Gives <paramref name="body"/> a tracker in the batch of the avatars that use the same model assets and
+        /// device (made, and the model loaded, for the first of them) and registers it for the decode job. False
+        /// with one sentence in <paramref name="error"/> (the model's refusals), nothing registered.
+        /// </summary>
+        internal static bool Join(EgoMDMBody body, ModelAsset encoder, ModelAsset denoiser, TextAsset manifest, ModelDescription description,
+            InferenceDevice device, in BodyTrackerSettings settings, out BodyTracker tracker, out string error)
+        {
+            tracker = null;
+            InferenceGroup group = s_Groups.Find(g => g.Serves(encoder, denoiser, manifest, device));
+            bool made = false;
+            if (group == null)
+            {
+                if (!InferenceGroup.TryCreate(encoder, denoiser, manifest, description, device, out group, out error)) return false;
+                s_Groups.Add(group);
+                made = true;
+            }
+            try
+            {
+                tracker = group.Join(body, settings, out int slot);
+                body.inferenceSlot = (group, slot);
+            }
+            catch (ArgumentException e)
+            {
+                if (made) { s_Groups.Remove(group); group.Dispose(); }
+                error = $"the model does not fit the pipeline ({e.Message}).";
+                return false;
+            }
+            Register(body);
+            error = null;
+            return true;
+        }
+
+        /// <summary>Takes <paramref name="body"/> out of its batch (the others keep their state) and of the decode
+        /// job; the last avatar of a model releases it.</summary>
+        internal static void Leave(EgoMDMBody body)
+        {
+            Unregister(body);
+            (InferenceGroup group, int slot) = body.inferenceSlot;
+            body.inferenceSlot = (null, -1);
+            if (group == null) return;
+            group.Leave(slot);
+            if (group.Count > 0) return;
+            s_Groups.Remove(group);
+            group.Dispose();
+        }
 
         internal static void Register(EgoMDMBody body)
         {
@@ -61,11 +116,13 @@ namespace EgoMDM
             s_LastFrame = int.MinValue;
         }
 
-        /// <summary>Decodes and writes every automatically updated avatar, once per frame however often it is called.</summary>
+        /// <summary>Runs the inference of every automatically updated avatar (one batch per model), then decodes and
+        /// writes them; once per frame however often it is called.</summary>
         internal static void RunFrame(int frame)
         {
             if (frame == s_LastFrame) return;
             s_LastFrame = frame;
+            for (int i = 0; i < s_Groups.Count; i++) s_Groups[i].RunFrame();
             Run(null);
         }
 
