@@ -1,5 +1,7 @@
 using System;
 using System.IO;
+using System.Linq;
+using System.Text.Json;
 using EgoMDM.Cli;
 using EgoMDM.Core;
 using NUnit.Framework;
@@ -213,6 +215,30 @@ namespace EgoMDM.Runtime.Tests
             Assert.AreEqual(2, doc.RootElement.GetProperty("avatars").GetInt32());
             Assert.Less(doc.RootElement.GetProperty("bytes_per_frame").GetDouble(), 24.0, "no per-frame allocation");
             Assert.Greater(doc.RootElement.GetProperty("total_ms").GetProperty("p50").GetDouble(), 0.0);
+            foreach (string mode in new[] { "batched", "one_by_one" })
+            {
+                JsonElement m = doc.RootElement.GetProperty(mode);
+                Assert.Less(m.GetProperty("bytes_per_frame").GetDouble(), 24.0, mode + ": no per-frame allocation");
+                Assert.Greater(m.GetProperty("per_avatar_ms").GetProperty("p99").GetDouble(), 0.0, mode);
+            }
+        }
+
+        [Test]
+        public void BenchCurveWritesTheTableAndThePlot()
+        {
+            string png = Path.Combine(_dir, "curve.png");
+            int rc = Run(out string o, out string e, "bench", "--model", _model.Path, "--avatars-curve", "--max-avatars", "4",
+                "--frames", "20", "--warmup", "5", "--json", "--png", png);
+            Assert.AreEqual(ExitCode.Ok, rc, e);
+            using var doc = System.Text.Json.JsonDocument.Parse(o.Substring(0, o.IndexOf('\n')));
+            JsonElement curve = doc.RootElement.GetProperty("curve");
+            Assert.AreEqual(3, curve.GetArrayLength(), "1, 2 and 4 avatars");
+            Assert.AreEqual(4, curve[2].GetProperty("avatars").GetInt32());
+            byte[] bytes = File.ReadAllBytes(png);
+            Assert.Greater(bytes.Length, 1000);
+            CollectionAssert.AreEqual(new byte[] { 0x89, (byte)'P', (byte)'N', (byte)'G' }, bytes.Take(4).ToArray(), "a PNG file");
+            Assert.AreEqual(ExitCode.Usage, Run(out _, out string e2, "bench", "--model", _model.Path, "--png", png));
+            StringAssert.Contains("--avatars-curve", e2);
         }
     }
 }

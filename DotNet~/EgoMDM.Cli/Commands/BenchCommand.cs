@@ -79,7 +79,7 @@ namespace EgoMDM.Cli
             if (png != null)
             {
                 BenchPlot.Write(png, results, $"egomdm bench: ms per frame, one thread, K = {k}");
-                Console.Out.WriteLine($"{png}: curve");
+                if (!cl.Flag("json")) Console.Out.WriteLine($"{png}: curve");
             }
             return ExitCode.Ok;
         }
