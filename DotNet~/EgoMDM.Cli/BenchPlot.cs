@@ -7,13 +7,14 @@ using SkiaSharp;
 namespace EgoMDM.Cli
 {
     /// <summary>
-    /// The PNG of `egomdm bench --avatars-curve`: milliseconds per frame (median, with the p99 dashed) against the
+    /// The PNG of `egomdm bench --avatars-curve`: milliseconds per frame (median wall clock, the p99 dashed, the
+    /// thread's CPU time median dotted, which leaves out waits for a core on a loaded machine) against the
     /// number of avatars, one by one and batched, on log-log axes (avatars double from point to point, and the
     /// costs span two orders of magnitude), with the budgets of the many-avatars targets marked.
     /// </summary>
     public static class BenchPlot
     {
-        const int Width = 760, Height = 480, Left = 70, Right = 30, Top = 50, Bottom = 60;
+        const int Width = 820, Height = 480, Left = 70, Right = 30, Top = 50, Bottom = 60;
         static readonly SKColor Background = new SKColor(250, 250, 247);
         static readonly SKColor OneByOneColor = new SKColor(220, 100, 40);
         static readonly SKColor BatchedColor = new SKColor(70, 110, 170);
@@ -74,6 +75,11 @@ namespace EgoMDM.Cli
             Series(canvas, points, false, p => p.oneByOne.FrameP99, OneByOneColor, true, X, Y);
             Series(canvas, points, true, p => p.batched.FrameP50, BatchedColor, false, X, Y);
             Series(canvas, points, false, p => p.batched.FrameP99, BatchedColor, true, X, Y);
+            if (!double.IsNaN(points[0].batched.CpuP50))
+            {
+                Series(canvas, points, false, p => p.oneByOne.CpuP50, OneByOneColor, false, X, Y, dotted: true);
+                Series(canvas, points, false, p => p.batched.CpuP50, BatchedColor, false, X, Y, dotted: true);
+            }
             using var target = new SKPaint { Color = TargetColor, StrokeWidth = 2, IsAntialias = true, Style = SKPaintStyle.Stroke };
             foreach (var t in Targets)
             {
@@ -82,8 +88,8 @@ namespace EgoMDM.Cli
                 canvas.DrawLine(x - 9, y, x + 9, y, target);
                 canvas.DrawLine(x, y - 9, x, y + 9, target);
             }
-            Legend(canvas, font, 0, "one by one (median; p99 dashed)", OneByOneColor);
-            Legend(canvas, font, 1, "batched (median; p99 dashed)", BatchedColor);
+            Legend(canvas, font, 0, "one by one (median wall clock; p99 dashed; CPU time median dotted)", OneByOneColor);
+            Legend(canvas, font, 1, "batched (median wall clock; p99 dashed; CPU time median dotted)", BatchedColor);
             Legend(canvas, font, 2, "target budget", TargetColor);
 
             string dir = Path.GetDirectoryName(Path.GetFullPath(path));
@@ -96,10 +102,10 @@ namespace EgoMDM.Cli
 
         static void Series(SKCanvas canvas, IReadOnlyList<(BenchCommand.Result oneByOne, BenchCommand.Result batched)> points, bool dots,
             Func<(BenchCommand.Result oneByOne, BenchCommand.Result batched), double> value, SKColor color, bool dashed,
-            Func<int, float> x, Func<double, float> y)
+            Func<int, float> x, Func<double, float> y, bool dotted = false)
         {
-            using var line = new SKPaint { Color = color, StrokeWidth = dashed ? 1.5f : 2.5f, IsAntialias = true, Style = SKPaintStyle.Stroke };
-            using SKPathEffect dash = dashed ? SKPathEffect.CreateDash(new[] { 6f, 4f }, 0) : null;
+            using var line = new SKPaint { Color = color, StrokeWidth = dashed || dotted ? 1.5f : 2.5f, IsAntialias = true, Style = SKPaintStyle.Stroke };
+            using SKPathEffect dash = dashed ? SKPathEffect.CreateDash(new[] { 6f, 4f }, 0) : dotted ? SKPathEffect.CreateDash(new[] { 2f, 3f }, 0) : null;
             line.PathEffect = dash;
             using var dot = new SKPaint { Color = color, IsAntialias = true, Style = SKPaintStyle.Fill };
             for (int i = 0; i < points.Count; i++)
