@@ -11,11 +11,12 @@ namespace EgoMDM
 {
     /// <summary>
     /// A full-body humanoid from a headset and two controllers. Each frame: the device source's readings are
-    /// gathered (<see cref="DeviceGatherer"/>), moved from grip to wrist, fed to the core's
-    /// <see cref="BodyTracker"/>, which runs every due 60 Hz tick (signals, the Sentis encoder and denoiser) and
-    /// leaves a decode request; in LateUpdate one Burst job decodes and solves the IK of every avatar in the
-    /// scene (<see cref="PoseDecodeScheduler"/>), and each avatar's <see cref="HumanoidDriver"/> writes the
-    /// interpolated pose. Model, tracker, driver and buffers are made at OnEnable and released at OnDisable;
+    /// gathered (<see cref="DeviceGatherer"/>), moved from grip to wrist and fed to the core's
+    /// <see cref="BodyTracker"/>, a slot of the batch of every avatar on the same model; in LateUpdate
+    /// (<see cref="PoseDecodeScheduler"/>) the batch runs every due 60 Hz tick of all of them (signals, one Sentis
+    /// encoder call and K denoiser calls for all) and leaves decode requests, one Burst job decodes and solves the
+    /// IK of every avatar in the scene, and each avatar's <see cref="HumanoidDriver"/> writes the interpolated
+    /// pose. Model, tracker, driver and buffers are made at OnEnable and released at OnDisable;
     /// frames allocate nothing.
     /// <para>A wrong model (missing asset, names or sizes that do not fit egomdm.json), a non-humanoid Animator or
     /// no device source logs one error and disables the component; a failing device source or a non-finite pose
