@@ -13,8 +13,9 @@ import os
 import numpy as np
 
 from .golden_format import GOLDEN_DIR, write_golden as write_text
-from .session import (BODY_DTYPE, DAMAGE_KINDS, NUM_JOINTS, SAMPLE_DTYPE, DeviceInfo, Session, SessionFormatError,
-                      SessionMetadata, make_frames, make_samples, read_bytes, write_session)
+from .session import (BODY_DTYPE, DAMAGE_KINDS, MAX_ABS_POSITION, MAX_ABS_TIMESTAMP, NUM_JOINTS, SAMPLE_DTYPE,
+                      DeviceInfo, Session, SessionFormatError, SessionMetadata, make_frames, make_samples, read_bytes,
+                      to_bytes, write_session)
 
 GOLDEN_SAMPLES_PER_CHUNK, GOLDEN_FRAMES_PER_CHUNK = 4, 2
 PYTHON_GOLDEN_NAME = "python_written.egosession"
@@ -79,6 +80,53 @@ def damage_cases(data: bytes, count: int = DAMAGE_CASES, seed: int = 11):
     return cases
 
 
+def _just_beyond32(bound: float) -> np.float32:
+    return np.nextafter(np.float32(bound), np.float32(np.inf))
+
+
+def bounds_sessions():
+    """Golden sessions with values on and just beyond the physical bounds (session-format.md): a record on a
+    bound is kept, one a float step beyond is dropped as InvalidValues. Same layout as the golden file, so each
+    is written to damage.txt as byte flips of it (the re-written CRCs included)."""
+    t_max, p_max = MAX_ABS_TIMESTAMP, np.float32(MAX_ABS_POSITION)
+    cases = []
+    s = golden_session()  # timestamps: on the bounds (kept), a double step beyond (dropped)
+    s.samples["t"][1] = t_max
+    s.samples["t"][2] = np.nextafter(t_max, np.inf)
+    s.samples["t"][5] = -t_max
+    s.samples["t"][6] = np.nextafter(-t_max, -np.inf)
+    s.samples["t"][9] = 1e300
+    cases.append(s)
+    s = golden_session()  # positions: on the bounds (kept), a float32 step beyond (dropped), NaN beside a huge value (repaired)
+    s.samples["pos"][0] = (p_max, -p_max, 0)
+    s.samples["pos"][3] = (0, _just_beyond32(p_max), 0)
+    s.samples["pos"][4] = (np.nan, 1e30, 0)
+    s.samples["pos"][7] = (0, 0, -_just_beyond32(p_max))
+    s.samples["rot"][6] = (1e30, 0, 0, 1)  # rotations need only be finite
+    s.samples["t"][8] = np.inf  # non-finite and out of bounds in one chunk: both counted
+    s.samples["pos"][9] = (-2e4, 0, 0)
+    cases.append(s)
+    s = golden_session()  # body frames: a joint on the bound (kept), a joint, a root and a time beyond (dropped)
+    s.frames["joints"][0, 5] = (0, 0, p_max)
+    s.frames["joints"][1, 7] = (0, -_just_beyond32(p_max), 0)
+    s.frames["t"][2] = np.nextafter(t_max, np.inf)
+    cases.append(s)
+    s = golden_session()
+    s.frames["t"][0] = -t_max
+    s.frames["root"][1] = (_just_beyond32(p_max), 0.875, 0)
+    s.frames["local_rot"][2, 3] = (0, 0, 1e30, 1)
+    cases.append(s)
+    return cases
+
+
+def as_flips(clean: bytes, variant: bytes):
+    """``variant`` (as long as ``clean``) as the (position, xor mask) pairs that turn ``clean`` into it."""
+    assert len(variant) == len(clean)
+    a, b = np.frombuffer(clean, np.uint8), np.frombuffer(variant, np.uint8)
+    at = np.flatnonzero(a != b)
+    return [(int(i), int(a[i] ^ b[i])) for i in at]
+
+
 def apply_damage(data: bytes, cut: int, xors) -> bytes:
     b = bytearray(data if cut < 0 else data[:cut])
     for pos, mask in xors:
@@ -94,7 +142,10 @@ def write_golden(directory: str) -> str:
     with open(path, "rb") as f:
         data = f.read()
     entries = {}
-    for k, (cut, xors) in enumerate(damage_cases(data)):
+    cases = damage_cases(data)
+    bounds = [(-1, as_flips(data, to_bytes(b, GOLDEN_SAMPLES_PER_CHUNK, GOLDEN_FRAMES_PER_CHUNK))) for b in bounds_sessions()]
+    entries["bounds_cases"] = list(range(len(cases), len(cases) + len(bounds)))
+    for k, (cut, xors) in enumerate(cases + bounds):
         entries[f"case{k}_cut"] = [cut]
         entries[f"case{k}_xor"] = [v for pair in xors for v in pair] or [-1]
         try:
@@ -104,13 +155,21 @@ def write_golden(directory: str) -> str:
             continue
         entries[f"case{k}_damage"] = [v for d in r.damage
                                       for v in (DAMAGE_KINDS.index(d.kind), d.offset, d.length, d.sequence)] or [-1]
+        entries[f"case{k}_lost"] = [v for d in r.damage
+                                    for v in (int.from_bytes(d.chunk_type, "little") if d.chunk_type else 0,
+                                              d.lost_samples, d.lost_frames)] or [-1]
+        entries[f"case{k}_when"] = [v for d in r.damage for t in (d.lost_from, d.lost_to)
+                                    for v in ((0, 0.0) if np.isnan(t) else (1, t))] or [-1]
         entries[f"case{k}_counts"] = [len(r.session.samples), r.session.frame_count, len(r.chunks)]
     write_text(DAMAGE_GOLDEN_NAME, entries, directory=directory,
                header=f"Damaged copies of {PYTHON_GOLDEN_NAME} and what the Python reader finds in them "
                       "(egomdm_train.golden_session).\n"
                       "cut: file length kept (-1 = all); xor: position, mask pairs (-1 = none); "
                       "damage: (kind index in SessionDamageKind order, offset, length, sequence) per finding "
-                      "(-1 = none); counts: samples, frames, intact chunks; refused: not a session.")
+                      "(-1 = none); lost: (chunk type as u32 or 0, samples lost, frames lost; -1 = unknown) per "
+                      "finding; when: (1, time or 0, 0) for the loss's start and end per finding (0 0 = open or "
+                      "untimed); counts: samples, frames, intact chunks; refused: not a session.\n"
+                      "bounds_cases: the cases with values on and beyond the physical bounds (bounds_sessions).")
     return path
 
 

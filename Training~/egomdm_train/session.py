@@ -32,6 +32,11 @@ BODY_DTYPE = np.dtype([("t", "<f8"), ("root", "<f4", (3,)), ("joints", "<f4", (N
                        ("local_rot", "<f4", (NUM_JOINTS, 4))])
 assert SAMPLE_DTYPE.itemsize == 38 and BODY_DTYPE.itemsize == 636
 
+# Physical bounds (session-format.md, "Reading and damage"): a record beyond them is dropped as damage. Positions
+# per axis in metres (float32 keeps 1 mm there), timestamps in seconds either side of zero (about 115 days).
+MAX_ABS_POSITION = 1e4
+MAX_ABS_TIMESTAMP = 1e7
+
 DAMAGE_KINDS = ("HeaderCorrupt", "TruncatedChunk", "BadSync", "BadLength", "CrcMismatch", "SequenceGap",
                 "MalformedPayload", "InvalidValues", "MissingMetadata", "UnexpectedChunk", "MissingEnd",
                 "CountMismatch", "TrailingData")
@@ -134,11 +139,24 @@ def make_frames(t, root, joints, local_rot) -> np.ndarray:
 
 @dataclass
 class Damage:
+    """One finding, as the C# SessionDamage: where the damage is and what it cost.
+
+    ``chunk_type``: the affected chunk's type as its header names it (b"" when no header could be read or it
+    names no known type). ``lost_samples``/``lost_frames``: records lost with it, -1 when unknown (exact for
+    dropped records and CountMismatch; for a chunk lost whole, what its own record table claims).
+    ``lost_from``/``lost_to``: time of the last recovered record before the loss and of the first after it (body
+    frames for a BODY chunk, device samples otherwise), NaN at an end of the recording or for an untimed finding.
+    """
     kind: str
     offset: int
     length: int
     sequence: int
     message: str
+    chunk_type: bytes = b""
+    lost_samples: int = -1
+    lost_frames: int = -1
+    lost_from: float = float("nan")
+    lost_to: float = float("nan")
 
     def __str__(self) -> str:
         return f"{self.kind} at byte {self.offset} (+{self.length}), chunk #{self.sequence}: {self.message}"
@@ -531,6 +549,7 @@ class _State:
         self.chunks: List[ChunkInfo] = []
         self.samples: List[np.ndarray] = []
         self.frames: List[np.ndarray] = []
+        self.sample_count = self.frame_count = 0  # recovered so far
         self.metadata: Optional[SessionMetadata] = None
         self.max_device = -1
         self.recorded_samples = self.recorded_frames = 0
@@ -539,9 +558,72 @@ class _State:
         self.end_offset = self.end_sequence = 0
         self.skipped_unknown = 0
         self.crc_bytes = 0
+        # Per finding: the recovered samples and frames before and after it (None: untimed), to date the loss
+        # once everything is read.
+        self._anchors: List[Optional[Tuple[int, int, int, int]]] = []
 
-    def add(self, kind, offset, length, sequence, message):
-        self.damage.append(Damage(kind, int(offset), int(length), int(sequence), message))
+    def add(self, kind, offset, length, sequence, message, chunk_type=b"", lost_samples=-1, lost_frames=-1):
+        """A loss between what was recovered so far and what follows."""
+        self.add_around(kind, offset, length, sequence, message, chunk_type, lost_samples, lost_frames,
+                        self.sample_count, self.frame_count)
+
+    def add_around(self, kind, offset, length, sequence, message, chunk_type, lost_samples, lost_frames,
+                   samples_before, frames_before):
+        """A loss inside a chunk whose good records, recovered from the given counts on, were kept."""
+        self.damage.append(Damage(kind, int(offset), int(length), int(sequence), message, chunk_type,
+                                  int(lost_samples), int(lost_frames)))
+        self._anchors.append((samples_before, frames_before, self.sample_count, self.frame_count))
+
+    def add_untimed(self, kind, offset, length, sequence, message, chunk_type=b"", lost_samples=0, lost_frames=0):
+        """A finding that loses no timed data (a header, metadata, totals)."""
+        self.damage.append(Damage(kind, int(offset), int(length), int(sequence), message, chunk_type,
+                                  int(lost_samples), int(lost_frames)))
+        self._anchors.append(None)
+
+    def date_losses(self, sample_t: np.ndarray, frame_t: np.ndarray) -> None:
+        """The time range of each loss: from the last recovered timestamp before it to the first after it, in
+        the body frames for a BODY chunk, in the device samples otherwise; NaN at an end of the recording."""
+        for d, a in zip(self.damage, self._anchors):
+            if a is None:
+                continue
+            body = d.chunk_type == TYPE_BODY or (len(sample_t) == 0 and len(frame_t) > 0)
+            t, before, after = (frame_t, a[1], a[3]) if body else (sample_t, a[0], a[2])
+            if before > 0:
+                d.lost_from = float(t[before - 1])
+            if after < len(t):
+                d.lost_to = float(t[after])
+
+
+def _claimed_content(data: bytes, pos: int, failure: str, type_: bytes, length: int):
+    """(type, samples, frames) a failed chunk's header says it held: its type when it names a known one, and its
+    record count when the record table at the start of its payload agrees with its length (the writer's claim:
+    nothing of it was read)."""
+    if failure == "BadSync" or len(data) - pos < CHUNK_HEADER_SIZE:
+        return b"", -1, -1
+    if type_ in (TYPE_META, TYPE_END):
+        return type_, 0, 0
+    if type_ not in (TYPE_DEVICES, TYPE_BODY):
+        return b"", -1, -1
+    if failure == "BadLength":
+        return type_, -1, -1
+    at = pos + CHUNK_HEADER_SIZE
+    if len(data) - at < RECORD_TABLE_HEADER_SIZE:
+        return type_, -1, -1
+    n, size = struct.unpack_from("<IH", data, at)
+    min_size = SAMPLE_DTYPE.itemsize if type_ == TYPE_DEVICES else BODY_DTYPE.itemsize
+    if size < min_size or RECORD_TABLE_HEADER_SIZE + n * size != length:
+        return type_, -1, -1
+    return (type_, n, 0) if type_ == TYPE_DEVICES else (type_, 0, n)
+
+
+def _positions_in_bounds(p: np.ndarray) -> np.ndarray:
+    """Per record, all coordinates within +-MAX_ABS_POSITION (compared in float32, as the C# reader)."""
+    axes = tuple(range(1, p.ndim))
+    return (np.abs(p) <= np.float32(MAX_ABS_POSITION)).all(axis=axes)
+
+
+def _time_in_bounds(t: np.ndarray) -> np.ndarray:
+    return (t >= -MAX_ABS_TIMESTAMP) & (t <= MAX_ABS_TIMESTAMP)
 
 
 def _record_table(payload: bytes, min_size: int):
@@ -565,7 +647,7 @@ def _read_samples(payload, sequence, pos, st: _State) -> bool:
     chunk_bytes = CHUNK_OVERHEAD + len(payload)
     n, size, why = _record_table(payload, SAMPLE_DTYPE.itemsize)
     if why:
-        st.add("MalformedPayload", pos, chunk_bytes, sequence, "DEVS: " + why)
+        st.add("MalformedPayload", pos, chunk_bytes, sequence, "DEVS: " + why, TYPE_DEVICES)
         return False
     rec = _records(payload, n, size, SAMPLE_DTYPE)
     limit = len(st.metadata.devices) if st.metadata is not None else MAX_DEVICES
@@ -573,25 +655,32 @@ def _read_samples(payload, sequence, pos, st: _State) -> bool:
     if len(bad_device):
         i = int(bad_device[0])
         st.add("MalformedPayload", pos, chunk_bytes, sequence,
-               f"DEVS: record {i} names device {int(rec['device'][i])}, the session has {limit}")
+               f"DEVS: record {i} names device {int(rec['device'][i])}, the session has {limit}", TYPE_DEVICES, n, 0)
         return False
     rec["flags"] &= 1
     good_t = np.isfinite(rec["t"])
-    bad_pos = ~np.isfinite(rec["pos"]).all(axis=1)
+    finite_pos = np.isfinite(rec["pos"]).all(axis=1)
     bad_rot = ~np.isfinite(rec["rot"]).all(axis=1)
-    rec["pos"][bad_pos] = 0.0
-    rec["flags"][bad_pos] = 0
+    # Finite but impossible (a stray exponent): no headset is 10 km away or 4 months into a session.
+    out_of_bounds = good_t & (~_time_in_bounds(rec["t"]) | (finite_pos & ~_positions_in_bounds(rec["pos"])))
+    keep = good_t & ~out_of_bounds
+    rec["pos"][~finite_pos] = 0.0
+    rec["flags"][~finite_pos] = 0
     rec["rot"][bad_rot] = (0.0, 0.0, 0.0, 1.0)
-    dropped = int((~good_t).sum())
-    repaired = int(((bad_pos | bad_rot) & good_t).sum())
-    rec = rec[good_t]
+    dropped, oob = int((~good_t).sum()), int(out_of_bounds.sum())
+    repaired = int(((~finite_pos | bad_rot) & keep).sum())
+    rec = rec[keep]
     if len(rec):
         st.max_device = max(st.max_device, int(rec["device"].max()))
+    first = st.sample_count
     st.samples.append(rec)
+    st.sample_count += len(rec)
     st.recorded_samples += n
-    if dropped + repaired:
-        st.add("InvalidValues", pos, chunk_bytes, sequence,
-               f"DEVS: {dropped} samples with a non-finite timestamp dropped, {repaired} with non-finite position or rotation repaired")
+    if dropped + repaired + oob:
+        st.add_around("InvalidValues", pos, chunk_bytes, sequence,
+                      f"DEVS: {dropped} samples with a non-finite timestamp dropped, {repaired} with non-finite position or rotation repaired"
+                      + (f", {oob} with a timestamp or position out of bounds dropped" if oob else ""),
+                      TYPE_DEVICES, dropped + oob, 0, first, st.frame_count)
     return True
 
 
@@ -599,27 +688,35 @@ def _read_frames(payload, sequence, pos, st: _State) -> bool:
     chunk_bytes = CHUNK_OVERHEAD + len(payload)
     n, size, why = _record_table(payload, BODY_DTYPE.itemsize)
     if why:
-        st.add("MalformedPayload", pos, chunk_bytes, sequence, "BODY: " + why)
+        st.add("MalformedPayload", pos, chunk_bytes, sequence, "BODY: " + why, TYPE_BODY)
         return False
     rec = _records(payload, n, size, BODY_DTYPE)
     ok = (np.isfinite(rec["t"]) & np.isfinite(rec["root"]).all(axis=1)
           & np.isfinite(rec["joints"]).all(axis=(1, 2)) & np.isfinite(rec["local_rot"]).all(axis=(1, 2)))
-    st.frames.append(rec[ok])
+    in_bounds = _time_in_bounds(rec["t"]) & _positions_in_bounds(rec["root"]) & _positions_in_bounds(rec["joints"])
+    keep = ok & in_bounds
+    first = st.frame_count
+    st.frames.append(rec[keep])
+    st.frame_count += int(keep.sum())
     st.recorded_frames += n
-    dropped = int((~ok).sum())
-    if dropped:
-        st.add("InvalidValues", pos, chunk_bytes, sequence, f"BODY: {dropped} frames with non-finite values dropped")
+    dropped, oob = int((~ok).sum()), int((ok & ~in_bounds).sum())
+    if dropped + oob:
+        st.add_around("InvalidValues", pos, chunk_bytes, sequence,
+                      f"BODY: {dropped} frames with non-finite values dropped"
+                      + (f", {oob} with a timestamp or position out of bounds dropped" if oob else ""),
+                      TYPE_BODY, 0, dropped + oob, st.sample_count, first)
     return True
 
 
 def _dispatch(payload: bytes, type_: bytes, sequence: int, pos: int, st: _State) -> bool:
     if type_ == TYPE_META:
         if st.metadata is not None:
-            st.add("UnexpectedChunk", pos, CHUNK_OVERHEAD + len(payload), sequence, "a second META chunk; the first one is kept")
+            st.add_untimed("UnexpectedChunk", pos, CHUNK_OVERHEAD + len(payload), sequence,
+                           "a second META chunk; the first one is kept", type_)
             return False
         meta, why = decode_metadata(payload)
         if meta is None:
-            st.add("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence, "META: " + why)
+            st.add_untimed("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence, "META: " + why, type_)
             return False
         st.metadata = meta
         return True
@@ -630,7 +727,8 @@ def _dispatch(payload: bytes, type_: bytes, sequence: int, pos: int, st: _State)
     if type_ == TYPE_END:
         st.saw_end = True
         if len(payload) < 8:
-            st.add("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence, f"END payload has {len(payload)} bytes, needs 8")
+            st.add_untimed("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence,
+                           f"END payload has {len(payload)} bytes, needs 8", type_)
             return False
         st.end_counts = struct.unpack_from("<II", payload, 0)
         st.end_offset, st.end_sequence = pos, sequence
@@ -648,12 +746,12 @@ def read_bytes(data: bytes) -> ReadResult:
     st = _State()
     minor = 0
     if len(data) < HEADER_SIZE:
-        st.add("HeaderCorrupt", 0, len(data), -1,
+        st.add_untimed("HeaderCorrupt", 0, len(data), -1,
                f"file header cut off after {len(data)} of {HEADER_SIZE} bytes; version 1.0 assumed")
     else:
         major, minor_read = struct.unpack_from("<HH", data, 8)
         if crc32(data[:12]) != struct.unpack_from("<I", data, 12)[0]:
-            st.add("HeaderCorrupt", 0, HEADER_SIZE, -1,
+            st.add_untimed("HeaderCorrupt", 0, HEADER_SIZE, -1,
                    f"file header CRC wrong (version field reads {major}.{minor_read}); version 1.0 assumed")
         elif major != MAJOR_VERSION:
             raise SessionFormatError(f"session format version {major}.{minor_read} is not supported: "
@@ -665,7 +763,7 @@ def read_bytes(data: bytes) -> ReadResult:
     scanner: Optional[_ChunkScanner] = None
     while pos < len(data):
         if st.saw_end:
-            st.add("TrailingData", pos, len(data) - pos, -1, f"{len(data) - pos} bytes after the END chunk ignored")
+            st.add_untimed("TrailingData", pos, len(data) - pos, -1, f"{len(data) - pos} bytes after the END chunk ignored")
             break
         ok, type_, sequence, length, failure, why = _try_chunk(data, pos, scanner.crc_of if scanner else None)
         if scanner is None and (ok or failure == "CrcMismatch"):
@@ -685,7 +783,7 @@ def read_bytes(data: bytes) -> ReadResult:
         nxt = scanner.next_intact(pos + 1)
         lost = (len(data) if nxt < 0 else nxt) - pos
         tail = f"; nothing readable in the last {lost} bytes" if nxt < 0 else f"; skipped {lost} bytes, resumed at byte {nxt}"
-        st.add(failure, pos, lost, expected, why + tail)
+        st.add(failure, pos, lost, expected, why + tail, *_claimed_content(data, pos, failure, type_, length))
         if nxt < 0:
             break
         after_loss, pos = True, nxt
@@ -694,16 +792,18 @@ def read_bytes(data: bytes) -> ReadResult:
         st.metadata = SessionMetadata()
         for d in range(3, st.max_device + 1):
             st.metadata.devices.append(DeviceInfo(f"device{d}"))
-        st.add("MissingMetadata", HEADER_SIZE, 0, 0,
+        st.add_untimed("MissingMetadata", HEADER_SIZE, 0, 0,
                "no intact META chunk; defaults used (head, left, right; unknown rates, height and body shape)")
     if not st.saw_end:
         st.add("MissingEnd", len(data), 0, -1, "no END chunk: the recording was not closed")
     elif st.end_counts != (st.recorded_samples, st.recorded_frames):
-        st.add("CountMismatch", st.end_offset, 0, st.end_sequence,
-               f"END counts {st.end_counts[0]} samples and {st.end_counts[1]} frames, "
-               f"{st.recorded_samples} and {st.recorded_frames} were found")
+        st.add_untimed("CountMismatch", st.end_offset, 0, st.end_sequence,
+                       f"END counts {st.end_counts[0]} samples and {st.end_counts[1]} frames, "
+                       f"{st.recorded_samples} and {st.recorded_frames} were found", TYPE_END,
+                       max(0, st.end_counts[0] - st.recorded_samples), max(0, st.end_counts[1] - st.recorded_frames))
     samples = np.concatenate(st.samples) if st.samples else np.zeros(0, SAMPLE_DTYPE)
     frames = np.concatenate(st.frames) if st.frames else np.zeros(0, BODY_DTYPE)
+    st.date_losses(samples["t"], frames["t"])
     return ReadResult(Session(st.metadata, samples, frames), st.damage, st.chunks, minor, st.skipped_unknown, st.crc_bytes)
 
 

@@ -129,6 +129,68 @@ def test_non_finite_values_fall_back():
     assert np.isfinite(out["pos"]).all() and np.isfinite(out["rot"]).all()
 
 
+def test_out_of_bounds_values_are_dropped_and_counted():
+    """As SessionDamageTests.OutOfBoundsValuesAreDroppedAndCounted: beyond the bounds dropped, on them kept."""
+    s = G.golden_session(10, 3)
+    s.samples["pos"][1] = (0, 1e30, 0)
+    s.samples["pos"][2] = (-1.5e4, 0, 0)
+    s.samples["t"][3] = 1e8
+    s.samples["t"][5] = -2e7
+    s.samples["pos"][6] = (S.MAX_ABS_POSITION, -S.MAX_ABS_POSITION, 0)  # on the bounds: kept
+    s.samples["t"][7] = S.MAX_ABS_TIMESTAMP
+    s.frames["joints"][1, 5] = (0, 0, 2e4)
+    s.frames["t"][2] = -1e9
+    r = S.read_bytes(S.to_bytes(s, 4, 2))
+    assert r.kinds() == ["InvalidValues"] * 4, r.damage
+    assert all("out of bounds dropped" in d.message for d in r.damage)
+    assert sum(d.lost_samples for d in r.damage) == 4 and sum(d.lost_frames for d in r.damage) == 2
+    assert [d.chunk_type for d in r.damage] == [S.TYPE_DEVICES, S.TYPE_DEVICES, S.TYPE_BODY, S.TYPE_BODY]
+    assert r.session.samples.tobytes() == s.samples[[0, 4, 6, 7, 8, 9]].tobytes()
+    assert r.session.frames.tobytes() == s.frames[:1].tobytes()
+
+
+def test_a_step_beyond_a_bound_is_dropped_and_nan_beside_a_huge_value_repaired():
+    s = G.golden_session(4, 2)
+    s.samples["t"][0] = np.nextafter(S.MAX_ABS_TIMESTAMP, np.inf)
+    s.samples["pos"][1] = (0, 0, np.nextafter(np.float32(-S.MAX_ABS_POSITION), np.float32(-np.inf)))
+    s.samples["pos"][2] = (np.nan, 1e30, 0)  # not finite, so repaired to the origin, not dropped
+    s.samples["rot"][3] = (1e30, 0, 0, 1)  # rotations need only be finite
+    s.frames["root"][1] = (0, np.nextafter(np.float32(S.MAX_ABS_POSITION), np.float32(np.inf)), 0)
+    r = S.read_bytes(S.to_bytes(s))
+    assert r.kinds() == ["InvalidValues", "InvalidValues"]
+    d = r.damage[0]
+    assert (d.lost_samples, d.lost_frames) == (2, 0) and "1 with non-finite position or rotation repaired" in d.message
+    out = r.session.samples
+    assert len(out) == 2 and np.all(out["pos"][0] == 0) and out["flags"][0] == 0 and out["rot"][1, 0] == np.float32(1e30)
+    assert (r.damage[1].lost_samples, r.damage[1].lost_frames) == (0, 1) and r.session.frame_count == 1
+
+
+def test_findings_say_what_was_lost_and_when():
+    """As SessionDamageTests.FindingsSayWhatWasLostAndWhen."""
+    data, clean = _clean()
+    t = G.golden_session().samples["t"]
+    b = bytearray(data)
+    b[clean.chunks[2].offset + 16 + 6 + 40] ^= 0x10  # DEVS #2: samples 4..7
+    r = S.read_bytes(bytes(b))
+    crc, counts = r.damage
+    assert (crc.kind, crc.chunk_type, crc.lost_samples, crc.lost_frames) == ("CrcMismatch", S.TYPE_DEVICES, 4, 0)
+    assert (crc.lost_from, crc.lost_to) == (t[3], t[8])
+    assert (counts.kind, counts.chunk_type, counts.lost_samples, counts.lost_frames) == ("CountMismatch", S.TYPE_END, 4, 0)
+    assert np.isnan(counts.lost_from) and np.isnan(counts.lost_to)
+
+    cut = S.read_bytes(bytes(b[:clean.chunks[5].offset + 100]))  # inside the second BODY chunk (frame 2)
+    trunc, end = cut.damage[-2:]
+    assert (trunc.kind, trunc.chunk_type, trunc.lost_frames) == ("TruncatedChunk", S.TYPE_BODY, 1)
+    assert trunc.lost_from == G.golden_session().frames["t"][1] and np.isnan(trunc.lost_to)
+    assert (end.kind, end.chunk_type, end.lost_samples) == ("MissingEnd", b"", -1) and end.lost_from == t[9]
+
+    fresh = bytearray(data)
+    fresh[clean.chunks[1].offset] ^= 0xFF  # no sync where DEVS #1 (samples 0..3) starts: nothing known of it
+    g = S.read_bytes(bytes(fresh)).damage[0]
+    assert (g.kind, g.chunk_type, g.lost_samples, g.lost_frames) == ("BadSync", b"", -1, -1)
+    assert np.isnan(g.lost_from) and g.lost_to == t[4]
+
+
 def test_unknown_chunk_skipped_and_versions():
     data, clean = _clean()
     parts = [data[:clean.chunks[1].offset], S.chunk(b"XTRA", 1, b"\x01\x02\x03")]

@@ -38,7 +38,8 @@ def _read_one_by_one(data, monkeypatch):
 
 
 def _findings(r):
-    return ([(d.kind, d.offset, d.length, d.sequence, d.message) for d in r.damage],
+    return ([(d.kind, d.offset, d.length, d.sequence, d.message, d.chunk_type, d.lost_samples, d.lost_frames,
+              repr(d.lost_from), repr(d.lost_to)) for d in r.damage],
             [(c.offset, c.type, c.sequence, c.payload_length, c.used) for c in r.chunks],
             r.session.samples.tobytes(), r.session.frames.tobytes())
 

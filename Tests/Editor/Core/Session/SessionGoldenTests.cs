@@ -64,6 +64,15 @@ namespace EgoMDM.Tests
             CollectionAssert.AreEqual(new[] { "META", "DEVS", "BODY", "DEVS", "DEVS", "BODY" }, types);
         }
 
+        /// <summary>A time-range entry of damage.txt: (1, time) when known, (0, 0) for NaN (open or untimed).</summary>
+        static void AssertTime(double[] when, int at, double actual, string what)
+        {
+            if (when[at] == 0) { Assert.IsTrue(double.IsNaN(actual), $"{what}: expected none, got {actual:R}"); return; }
+            Assert.IsFalse(double.IsNaN(actual), what + ": expected " + when[at + 1].ToString("R"));
+            // The golden values are round-trip decimals of the same doubles; allow only a parse rounding.
+            Assert.AreEqual(when[at + 1], actual, 1e-15 * Math.Max(1.0, Math.Abs(when[at + 1])), what);
+        }
+
         [Test]
         public void DamageFindingsMatchThePythonReader()
         {
@@ -90,12 +99,28 @@ namespace EgoMDM.Tests
                 foreach (SessionDamage d in r.Damage) { found.Add((int)d.Kind); found.Add(d.Offset); found.Add(d.Length); found.Add(d.Sequence); }
                 if (found.Count == 0) found.Add(-1);
                 CollectionAssert.AreEqual(g.Get($"case{k}_damage"), found, $"case {k}: {string.Join("; ", r.Damage)}");
+                var lost = new List<double>();
+                foreach (SessionDamage d in r.Damage) { lost.Add(d.ChunkType); lost.Add(d.LostSamples); lost.Add(d.LostFrames); }
+                if (lost.Count == 0) lost.Add(-1);
+                CollectionAssert.AreEqual(g.Get($"case{k}_lost"), lost, $"case {k}: chunk type, samples and frames lost");
+                double[] when = g.Get($"case{k}_when");
+                Assert.AreEqual(r.Damage.Count == 0 ? 1 : 4 * r.Damage.Count, when.Length, "case " + k);
+                for (int i = 0; i < r.Damage.Count; i++)
+                {
+                    AssertTime(when, 4 * i, r.Damage[i].LostFrom, $"case {k}, finding {i}: LostFrom");
+                    AssertTime(when, 4 * i + 2, r.Damage[i].LostTo, $"case {k}, finding {i}: LostTo");
+                }
                 double[] counts = g.Get($"case{k}_counts");
                 Assert.AreEqual(counts[0], r.Session.samples.Length, "case " + k);
                 Assert.AreEqual(counts[1], r.Session.FrameCount, "case " + k);
                 Assert.AreEqual(counts[2], r.Chunks.Count, "case " + k);
             }
             Assert.GreaterOrEqual(cases, 30);
+            // The bounds cases (values on the physical bounds kept, a step beyond dropped) must stay in the file.
+            double[] bounds = g.Get("bounds_cases");
+            Assert.GreaterOrEqual(bounds.Length, 4, "bounds cases");
+            foreach (double b in bounds)
+                CollectionAssert.Contains(g.Get($"case{(int)b}_damage"), (double)(int)SessionDamageKind.InvalidValues, "bounds case " + b);
             TestContext.WriteLine($"{cases} damaged files, {refused} refused, findings identical to Python's");
         }
     }
