@@ -443,12 +443,20 @@ def _try_chunk(data: bytes, pos: int, crc_of=None):
 # candidate by computing its CRC costs its claimed length, so a file full of headers that each claim the rest
 # of the file would take time in the square of its size. Instead every candidate's CRC comes from prefix CRCs:
 # with F(k) the CRC-32 of the file's first k bytes, the CRC of bytes [a, b) is F(b) xor Z_(b-a)(F(a)), where
-# Z_n (appending n zero bytes to the CRC register, as zlib's crc32_combine) is linear over GF(2). One pass
-# computes F at every candidate's two ends, and Z_n is applied to all candidates at once, one power of two of
-# n at a time, each power as four 256-entry tables. The findings are the same as checking each candidate.
+# Z_n (appending n zero bytes to the CRC register, as zlib's crc32_combine) is linear over GF(2). The findings
+# are the same as checking each candidate.
+#
+# All of it is array work, no Python step per candidate (a file of fake headers has one every 20 bytes):
+# - F at every 8-byte boundary: zlib gives the CRC register at the start of every superblock of a few KiB;
+#   the register after each 8-byte block from zero (linear, so a xor of one lookup per 16-bit word) is
+#   then chained through the blocks of all superblocks at once, one block position at a time.
+# - F at any point: from the boundary below it, the 0..7 bytes left in 4-, 2- and 1-byte steps (slicing tables).
+# - Z_n for every candidate at once: one lookup per byte of the CRC per byte of n, from tables of Z_(m 256^d).
 
+_U32 = np.uint32
 _ZERO_POWERS = 25  # 2^25 bytes > the largest chunk a CRC covers (12 + MAX_PAYLOAD_LENGTH)
 _zero_tables: List[np.ndarray] = []
+_crc_tables: dict = {}
 
 
 def _zero_operator_tables() -> List[np.ndarray]:
@@ -458,29 +466,114 @@ def _zero_operator_tables() -> List[np.ndarray]:
     bits = np.arange(32, dtype=np.uint64)
     one_zero = zlib.crc32(b"\0", 0)
     columns = np.array([zlib.crc32(b"\0", 1 << int(i)) ^ one_zero for i in bits], dtype=np.uint32)  # Z_1 e_i
-    byte = np.arange(256, dtype=np.uint32)
     for _ in range(_ZERO_POWERS):
-        table = np.zeros((4, 256), dtype=np.uint32)
-        for q in range(4):
-            for bit in range(8):
-                table[q] ^= np.where((byte >> bit) & 1 != 0, columns[8 * q + bit], np.uint32(0))
+        table = _byte_tables(columns[None])[0]
         _zero_tables.append(table)
         columns = _apply_zero_table(table, columns)  # Z_(2^(k+1)) e_i = Z_(2^k) Z_(2^k) e_i
     return _zero_tables
+
+
+def _byte_tables(columns: np.ndarray) -> np.ndarray:
+    """(m, 32) images of the unit vectors under m linear maps -> (m, 4, 256): each map's image of byte q = b."""
+    byte = np.arange(256, dtype=np.uint32)
+    out = np.zeros((len(columns), 4, 256), dtype=np.uint32)
+    for bit in range(8):
+        on = ((byte >> bit) & 1).astype(bool)
+        out[:, :, on] ^= columns.reshape(-1, 4, 8)[:, :, bit, None]
+    return out
 
 
 def _apply_zero_table(table: np.ndarray, v: np.ndarray) -> np.ndarray:
     return (table[0][v & 0xFF] ^ table[1][(v >> 8) & 0xFF] ^ table[2][(v >> 16) & 0xFF] ^ table[3][v >> 24])
 
 
+def _tables() -> dict:
+    """The lookup tables of the array CRC, built once."""
+    if _crc_tables:
+        return _crc_tables
+    t = np.array(_TABLE, dtype=np.uint32)
+    slices = [t]  # slices[m][b]: the register after byte b and m zero bytes, from zero
+    for _ in range(7):
+        slices.append((slices[-1] >> _U32(8)) ^ t[slices[-1] & _U32(0xFF)])
+    word = np.arange(65536, dtype=np.uint32)
+    lo, hi = word & 0xFF, word >> 8
+    _crc_tables["slices"] = np.stack(slices)
+    # words[k][u]: the register after an 8-byte block whose 16-bit word k is u and whose other bytes are zero
+    _crc_tables["words"] = np.stack([slices[7 - 2 * k][lo] ^ slices[6 - 2 * k][hi] for k in range(4)])
+    zero = _zero_operator_tables()
+    digits = []
+    for d in range(3):  # Z_(m 256^d), m = 0..255, as byte tables flattened to [(m * 4 + q) * 256 + b]
+        cols = np.empty((256, 32), dtype=np.uint32)
+        cols[0] = _U32(1) << np.arange(32, dtype=np.uint32)
+        for m in range(1, 256):
+            cols[m] = _apply_zero_table(zero[8 * d], cols[m - 1])
+        digits.append(_byte_tables(cols).reshape(-1))
+    _crc_tables["digits"] = digits
+    return _crc_tables
+
+
 def _zeros_appended(crcs: np.ndarray, n: np.ndarray) -> np.ndarray:
     """Z_n applied to each CRC: the CRC of the same bytes followed by n zero bytes, less that of the zeros."""
-    out = crcs.copy()
-    for k, table in enumerate(_zero_operator_tables()):
+    out = np.asarray(crcs, dtype=np.uint32)
+    n = np.asarray(n, dtype=np.int64)
+    for d, table in enumerate(_tables()["digits"]):
+        base = ((n >> (8 * d)) & 0xFF).astype(np.uint32) << _U32(10)
+        if not base.any():
+            continue
+        out = (table[base + (out & 0xFF)] ^ table[(base + _U32(256)) + ((out >> 8) & 0xFF)]
+               ^ table[(base + _U32(512)) + ((out >> 16) & 0xFF)] ^ table[(base + _U32(768)) + (out >> 24)])
+    zero = _zero_operator_tables()
+    for k in range(24, _ZERO_POWERS):  # beyond the digit tables (chunks over 16 MiB): bit by bit
         sel = ((n >> k) & 1) != 0
         if sel.any():
-            out[sel] = _apply_zero_table(table, out[sel])
+            out = out.copy()
+            out[sel] = _apply_zero_table(zero[k], out[sel])
     return out
+
+
+def _prefix_registers(data: bytes, points: np.ndarray, superblock_bits: int = 12) -> Tuple[np.ndarray, int]:
+    """The CRC register (complemented CRC) after ``data[:p]`` for every p in ``points`` (0 <= p <= len(data)),
+    and the bytes fed to zlib."""
+    tables = _tables()
+    slices, words = tables["slices"], tables["words"]
+    size = 1 << superblock_bits
+    supers = (int(points.max()) >> superblock_bits) + 1 if len(points) else 0
+    raw = np.zeros(supers * size + 8, dtype=np.uint8)
+    used = min(len(data), supers * size)
+    raw[:used] = np.frombuffer(data, dtype=np.uint8, count=used)
+    view, c = memoryview(data), 0
+    starts = np.empty(supers, dtype=np.uint32)
+    for s in range(supers):  # the register at each superblock's start, from zlib
+        starts[s] = c
+        c = zlib.crc32(view[s * size:(s + 1) * size], c)
+    starts ^= _U32(0xFFFFFFFF)
+    blocks = size >> 3
+    w = raw[:supers * size].view("<u2").reshape(supers, blocks, 4)
+    from_zero = np.ascontiguousarray((words[0][w[:, :, 0]] ^ words[1][w[:, :, 1]] ^ words[2][w[:, :, 2]]
+                                      ^ words[3][w[:, :, 3]]).T)  # [block, superblock]
+    t0, t1, t2, t3 = _zero_operator_tables()[3]  # Z_8
+    reg = np.empty((blocks, supers), dtype=np.uint32)
+    reg[0] = starts
+    for j in range(blocks - 1):
+        x = reg[j]
+        reg[j + 1] = t0[x & 0xFF] ^ t1[(x >> 8) & 0xFF] ^ t2[(x >> 16) & 0xFF] ^ t3[x >> 24] ^ from_zero[j]
+    q = points >> 3
+    out = reg[q & (blocks - 1), q >> (superblock_bits - 3)]
+    rest = raw.view("<u8")[q]  # the block holding the 0..7 bytes left
+    left = points & 7
+    x = out ^ (rest & 0xFFFFFFFF).astype(np.uint32)
+    step = slices[3][x & 0xFF] ^ slices[2][(x >> 8) & 0xFF] ^ slices[1][(x >> 16) & 0xFF] ^ slices[0][x >> 24]
+    four = (left & 4) != 0
+    out = np.where(four, step, out)
+    rest = np.where(four, rest >> np.uint64(32), rest)
+    x = out ^ (rest & 0xFFFF).astype(np.uint32)
+    step = slices[1][x & 0xFF] ^ slices[0][(x >> 8) & 0xFF] ^ (out >> _U32(16))
+    two = (left & 2) != 0
+    out = np.where(two, step, out)
+    rest = np.where(two, rest >> np.uint64(16), rest)
+    x = out ^ (rest & 0xFF).astype(np.uint32)
+    out = np.where((left & 1) != 0, slices[0][x & 0xFF] ^ (out >> _U32(8)), out)
+    return out, used
 
 
 def crc32_of_ranges(data: bytes, starts: np.ndarray, ends: np.ndarray) -> Tuple[np.ndarray, int]:
@@ -489,17 +582,10 @@ def crc32_of_ranges(data: bytes, starts: np.ndarray, ends: np.ndarray) -> Tuple[
     starts, ends = np.asarray(starts, dtype=np.int64), np.asarray(ends, dtype=np.int64)
     if len(starts) == 0:
         return np.zeros(0, dtype=np.uint32), 0
-    points = np.unique(np.concatenate([starts, ends]))
-    view, crc, values = memoryview(data), zlib.crc32, []
-    append, c, prev = values.append, 0, 0
-    for p in points.tolist():  # F at every range end, in one pass over the file
-        c = crc(view[prev:p], c)
-        append(c)
-        prev = p
-    prefix = np.array(values, dtype=np.uint32)
-    fa = prefix[np.searchsorted(points, starts)]
-    fb = prefix[np.searchsorted(points, ends)]
-    return fb ^ _zeros_appended(fa, ends - starts), prev
+    reg, scanned = _prefix_registers(data, np.concatenate([starts, ends]))
+    reg ^= _U32(0xFFFFFFFF)  # F: the CRC of each prefix
+    fa, fb = reg[:len(starts)], reg[len(starts):]
+    return fb ^ _zeros_appended(fa, ends - starts), scanned
 
 
 class _ChunkScanner:

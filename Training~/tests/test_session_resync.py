@@ -151,3 +151,26 @@ def test_resynchronisation_work_is_linear_in_the_file_size(size):
     r = S.read_bytes(data)
     assert r.kinds()[0] == "CrcMismatch" and "nothing readable" in r.damage[0].message
     assert r.crc_bytes <= 2 * len(data), r.crc_bytes
+
+
+@pytest.mark.parametrize("superblock_bits", [3, 4, 6, 12])
+def test_prefix_crcs_at_every_point_match_zlib(superblock_bits):
+    """Every offset of a file that ends inside a block and a superblock, each superblock size the code allows."""
+    rng = np.random.default_rng(superblock_bits)
+    data = rng.integers(0, 256, 1000 + 3, dtype=np.uint8).tobytes()
+    points = np.arange(len(data) + 1)
+    reg, scanned = S._prefix_registers(data, points[::-1].copy(), superblock_bits)  # any order
+    assert [int(c) ^ 0xFFFFFFFF for c in reg[::-1]] == [zlib.crc32(data[:p]) for p in points]
+    assert scanned <= len(data)
+
+
+def test_zero_bytes_appended_match_zlib():
+    """Z_n against zlib appending n zero bytes, at the edges of the byte digits and beyond 2^24 (the largest chunk)."""
+    rng = np.random.default_rng(12)
+    n = np.array([0, 1, 7, 255, 256, 257, 65535, 65536, 65537, 2 ** 24 - 1, 2 ** 24, 12 + S.MAX_PAYLOAD_LENGTH,
+                  *rng.integers(0, 2 ** 24 + 13, 6)])
+    crcs = rng.integers(0, 2 ** 32, len(n), dtype=np.uint64).astype(np.uint32)
+    got = S._zeros_appended(crcs, n)
+    for c, k, g in zip(crcs.tolist(), n.tolist(), got.tolist()):
+        zeros = bytes(k)
+        assert g == zlib.crc32(zeros, c) ^ zlib.crc32(zeros, 0), k  # Z_n is linear: the zeros' own CRC cancels
