@@ -32,6 +32,11 @@ BODY_DTYPE = np.dtype([("t", "<f8"), ("root", "<f4", (3,)), ("joints", "<f4", (N
                        ("local_rot", "<f4", (NUM_JOINTS, 4))])
 assert SAMPLE_DTYPE.itemsize == 38 and BODY_DTYPE.itemsize == 636
 
+# Physical bounds (session-format.md, "Reading and damage"): a record beyond them is dropped as damage. Positions
+# per axis in metres (float32 keeps 1 mm there), timestamps in seconds either side of zero (about 115 days).
+MAX_ABS_POSITION = 1e4
+MAX_ABS_TIMESTAMP = 1e7
+
 DAMAGE_KINDS = ("HeaderCorrupt", "TruncatedChunk", "BadSync", "BadLength", "CrcMismatch", "SequenceGap",
                 "MalformedPayload", "InvalidValues", "MissingMetadata", "UnexpectedChunk", "MissingEnd",
                 "CountMismatch", "TrailingData")
@@ -134,11 +139,24 @@ def make_frames(t, root, joints, local_rot) -> np.ndarray:
 
 @dataclass
 class Damage:
+    """One finding, as the C# SessionDamage: where the damage is and what it cost.
+
+    ``chunk_type``: the affected chunk's type as its header names it (b"" when no header could be read or it
+    names no known type). ``lost_samples``/``lost_frames``: records lost with it, -1 when unknown (exact for
+    dropped records and CountMismatch; for a chunk lost whole, what its own record table claims).
+    ``lost_from``/``lost_to``: time of the last recovered record before the loss and of the first after it (body
+    frames for a BODY chunk, device samples otherwise), NaN at an end of the recording or for an untimed finding.
+    """
     kind: str
     offset: int
     length: int
     sequence: int
     message: str
+    chunk_type: bytes = b""
+    lost_samples: int = -1
+    lost_frames: int = -1
+    lost_from: float = float("nan")
+    lost_to: float = float("nan")
 
     def __str__(self) -> str:
         return f"{self.kind} at byte {self.offset} (+{self.length}), chunk #{self.sequence}: {self.message}"
@@ -425,12 +443,20 @@ def _try_chunk(data: bytes, pos: int, crc_of=None):
 # candidate by computing its CRC costs its claimed length, so a file full of headers that each claim the rest
 # of the file would take time in the square of its size. Instead every candidate's CRC comes from prefix CRCs:
 # with F(k) the CRC-32 of the file's first k bytes, the CRC of bytes [a, b) is F(b) xor Z_(b-a)(F(a)), where
-# Z_n (appending n zero bytes to the CRC register, as zlib's crc32_combine) is linear over GF(2). One pass
-# computes F at every candidate's two ends, and Z_n is applied to all candidates at once, one power of two of
-# n at a time, each power as four 256-entry tables. The findings are the same as checking each candidate.
+# Z_n (appending n zero bytes to the CRC register, as zlib's crc32_combine) is linear over GF(2). The findings
+# are the same as checking each candidate.
+#
+# All of it is array work, no Python step per candidate (a file of fake headers has one every 20 bytes):
+# - F at every 8-byte boundary: zlib gives the CRC register at the start of every superblock of a few KiB;
+#   the register after each 8-byte block from zero (linear, so a xor of one lookup per 16-bit word) is
+#   then chained through the blocks of all superblocks at once, one block position at a time.
+# - F at any point: from the boundary below it, the 0..7 bytes left in 4-, 2- and 1-byte steps (slicing tables).
+# - Z_n for every candidate at once: one lookup per byte of the CRC per byte of n, from tables of Z_(m 256^d).
 
+_U32 = np.uint32
 _ZERO_POWERS = 25  # 2^25 bytes > the largest chunk a CRC covers (12 + MAX_PAYLOAD_LENGTH)
 _zero_tables: List[np.ndarray] = []
+_crc_tables: dict = {}
 
 
 def _zero_operator_tables() -> List[np.ndarray]:
@@ -440,29 +466,114 @@ def _zero_operator_tables() -> List[np.ndarray]:
     bits = np.arange(32, dtype=np.uint64)
     one_zero = zlib.crc32(b"\0", 0)
     columns = np.array([zlib.crc32(b"\0", 1 << int(i)) ^ one_zero for i in bits], dtype=np.uint32)  # Z_1 e_i
-    byte = np.arange(256, dtype=np.uint32)
     for _ in range(_ZERO_POWERS):
-        table = np.zeros((4, 256), dtype=np.uint32)
-        for q in range(4):
-            for bit in range(8):
-                table[q] ^= np.where((byte >> bit) & 1 != 0, columns[8 * q + bit], np.uint32(0))
+        table = _byte_tables(columns[None])[0]
         _zero_tables.append(table)
         columns = _apply_zero_table(table, columns)  # Z_(2^(k+1)) e_i = Z_(2^k) Z_(2^k) e_i
     return _zero_tables
+
+
+def _byte_tables(columns: np.ndarray) -> np.ndarray:
+    """(m, 32) images of the unit vectors under m linear maps -> (m, 4, 256): each map's image of byte q = b."""
+    byte = np.arange(256, dtype=np.uint32)
+    out = np.zeros((len(columns), 4, 256), dtype=np.uint32)
+    for bit in range(8):
+        on = ((byte >> bit) & 1).astype(bool)
+        out[:, :, on] ^= columns.reshape(-1, 4, 8)[:, :, bit, None]
+    return out
 
 
 def _apply_zero_table(table: np.ndarray, v: np.ndarray) -> np.ndarray:
     return (table[0][v & 0xFF] ^ table[1][(v >> 8) & 0xFF] ^ table[2][(v >> 16) & 0xFF] ^ table[3][v >> 24])
 
 
+def _tables() -> dict:
+    """The lookup tables of the array CRC, built once."""
+    if _crc_tables:
+        return _crc_tables
+    t = np.array(_TABLE, dtype=np.uint32)
+    slices = [t]  # slices[m][b]: the register after byte b and m zero bytes, from zero
+    for _ in range(7):
+        slices.append((slices[-1] >> _U32(8)) ^ t[slices[-1] & _U32(0xFF)])
+    word = np.arange(65536, dtype=np.uint32)
+    lo, hi = word & 0xFF, word >> 8
+    _crc_tables["slices"] = np.stack(slices)
+    # words[k][u]: the register after an 8-byte block whose 16-bit word k is u and whose other bytes are zero
+    _crc_tables["words"] = np.stack([slices[7 - 2 * k][lo] ^ slices[6 - 2 * k][hi] for k in range(4)])
+    zero = _zero_operator_tables()
+    digits = []
+    for d in range(3):  # Z_(m 256^d), m = 0..255, as byte tables flattened to [(m * 4 + q) * 256 + b]
+        cols = np.empty((256, 32), dtype=np.uint32)
+        cols[0] = _U32(1) << np.arange(32, dtype=np.uint32)
+        for m in range(1, 256):
+            cols[m] = _apply_zero_table(zero[8 * d], cols[m - 1])
+        digits.append(_byte_tables(cols).reshape(-1))
+    _crc_tables["digits"] = digits
+    return _crc_tables
+
+
 def _zeros_appended(crcs: np.ndarray, n: np.ndarray) -> np.ndarray:
     """Z_n applied to each CRC: the CRC of the same bytes followed by n zero bytes, less that of the zeros."""
-    out = crcs.copy()
-    for k, table in enumerate(_zero_operator_tables()):
+    out = np.asarray(crcs, dtype=np.uint32)
+    n = np.asarray(n, dtype=np.int64)
+    for d, table in enumerate(_tables()["digits"]):
+        base = ((n >> (8 * d)) & 0xFF).astype(np.uint32) << _U32(10)
+        if not base.any():
+            continue
+        out = (table[base + (out & 0xFF)] ^ table[(base + _U32(256)) + ((out >> 8) & 0xFF)]
+               ^ table[(base + _U32(512)) + ((out >> 16) & 0xFF)] ^ table[(base + _U32(768)) + (out >> 24)])
+    zero = _zero_operator_tables()
+    for k in range(24, _ZERO_POWERS):  # beyond the digit tables (chunks over 16 MiB): bit by bit
         sel = ((n >> k) & 1) != 0
         if sel.any():
-            out[sel] = _apply_zero_table(table, out[sel])
+            out = out.copy()
+            out[sel] = _apply_zero_table(zero[k], out[sel])
     return out
+
+
+def _prefix_registers(data: bytes, points: np.ndarray, superblock_bits: int = 12) -> Tuple[np.ndarray, int]:
+    """The CRC register (complemented CRC) after ``data[:p]`` for every p in ``points`` (0 <= p <= len(data)),
+    and the bytes fed to zlib."""
+    tables = _tables()
+    slices, words = tables["slices"], tables["words"]
+    size = 1 << superblock_bits
+    supers = (int(points.max()) >> superblock_bits) + 1 if len(points) else 0
+    raw = np.zeros(supers * size + 8, dtype=np.uint8)
+    used = min(len(data), supers * size)
+    raw[:used] = np.frombuffer(data, dtype=np.uint8, count=used)
+    view, c = memoryview(data), 0
+    starts = np.empty(supers, dtype=np.uint32)
+    for s in range(supers):  # the register at each superblock's start, from zlib
+        starts[s] = c
+        c = zlib.crc32(view[s * size:(s + 1) * size], c)
+    starts ^= _U32(0xFFFFFFFF)
+    blocks = size >> 3
+    w = raw[:supers * size].view("<u2").reshape(supers, blocks, 4)
+    from_zero = np.ascontiguousarray((words[0][w[:, :, 0]] ^ words[1][w[:, :, 1]] ^ words[2][w[:, :, 2]]
+                                      ^ words[3][w[:, :, 3]]).T)  # [block, superblock]
+    t0, t1, t2, t3 = _zero_operator_tables()[3]  # Z_8
+    reg = np.empty((blocks, supers), dtype=np.uint32)
+    reg[0] = starts
+    for j in range(blocks - 1):
+        x = reg[j]
+        reg[j + 1] = t0[x & 0xFF] ^ t1[(x >> 8) & 0xFF] ^ t2[(x >> 16) & 0xFF] ^ t3[x >> 24] ^ from_zero[j]
+    q = points >> 3
+    out = reg[q & (blocks - 1), q >> (superblock_bits - 3)]
+    rest = raw.view("<u8")[q]  # the block holding the 0..7 bytes left
+    left = points & 7
+    x = out ^ (rest & 0xFFFFFFFF).astype(np.uint32)
+    step = slices[3][x & 0xFF] ^ slices[2][(x >> 8) & 0xFF] ^ slices[1][(x >> 16) & 0xFF] ^ slices[0][x >> 24]
+    four = (left & 4) != 0
+    out = np.where(four, step, out)
+    rest = np.where(four, rest >> np.uint64(32), rest)
+    x = out ^ (rest & 0xFFFF).astype(np.uint32)
+    step = slices[1][x & 0xFF] ^ slices[0][(x >> 8) & 0xFF] ^ (out >> _U32(16))
+    two = (left & 2) != 0
+    out = np.where(two, step, out)
+    rest = np.where(two, rest >> np.uint64(16), rest)
+    x = out ^ (rest & 0xFF).astype(np.uint32)
+    out = np.where((left & 1) != 0, slices[0][x & 0xFF] ^ (out >> _U32(8)), out)
+    return out, used
 
 
 def crc32_of_ranges(data: bytes, starts: np.ndarray, ends: np.ndarray) -> Tuple[np.ndarray, int]:
@@ -471,17 +582,10 @@ def crc32_of_ranges(data: bytes, starts: np.ndarray, ends: np.ndarray) -> Tuple[
     starts, ends = np.asarray(starts, dtype=np.int64), np.asarray(ends, dtype=np.int64)
     if len(starts) == 0:
         return np.zeros(0, dtype=np.uint32), 0
-    points = np.unique(np.concatenate([starts, ends]))
-    view, crc, values = memoryview(data), zlib.crc32, []
-    append, c, prev = values.append, 0, 0
-    for p in points.tolist():  # F at every range end, in one pass over the file
-        c = crc(view[prev:p], c)
-        append(c)
-        prev = p
-    prefix = np.array(values, dtype=np.uint32)
-    fa = prefix[np.searchsorted(points, starts)]
-    fb = prefix[np.searchsorted(points, ends)]
-    return fb ^ _zeros_appended(fa, ends - starts), prev
+    reg, scanned = _prefix_registers(data, np.concatenate([starts, ends]))
+    reg ^= _U32(0xFFFFFFFF)  # F: the CRC of each prefix
+    fa, fb = reg[:len(starts)], reg[len(starts):]
+    return fb ^ _zeros_appended(fa, ends - starts), scanned
 
 
 class _ChunkScanner:
@@ -531,6 +635,7 @@ class _State:
         self.chunks: List[ChunkInfo] = []
         self.samples: List[np.ndarray] = []
         self.frames: List[np.ndarray] = []
+        self.sample_count = self.frame_count = 0  # recovered so far
         self.metadata: Optional[SessionMetadata] = None
         self.max_device = -1
         self.recorded_samples = self.recorded_frames = 0
@@ -539,9 +644,72 @@ class _State:
         self.end_offset = self.end_sequence = 0
         self.skipped_unknown = 0
         self.crc_bytes = 0
+        # Per finding: the recovered samples and frames before and after it (None: untimed), to date the loss
+        # once everything is read.
+        self._anchors: List[Optional[Tuple[int, int, int, int]]] = []
 
-    def add(self, kind, offset, length, sequence, message):
-        self.damage.append(Damage(kind, int(offset), int(length), int(sequence), message))
+    def add(self, kind, offset, length, sequence, message, chunk_type=b"", lost_samples=-1, lost_frames=-1):
+        """A loss between what was recovered so far and what follows."""
+        self.add_around(kind, offset, length, sequence, message, chunk_type, lost_samples, lost_frames,
+                        self.sample_count, self.frame_count)
+
+    def add_around(self, kind, offset, length, sequence, message, chunk_type, lost_samples, lost_frames,
+                   samples_before, frames_before):
+        """A loss inside a chunk whose good records, recovered from the given counts on, were kept."""
+        self.damage.append(Damage(kind, int(offset), int(length), int(sequence), message, chunk_type,
+                                  int(lost_samples), int(lost_frames)))
+        self._anchors.append((samples_before, frames_before, self.sample_count, self.frame_count))
+
+    def add_untimed(self, kind, offset, length, sequence, message, chunk_type=b"", lost_samples=0, lost_frames=0):
+        """A finding that loses no timed data (a header, metadata, totals)."""
+        self.damage.append(Damage(kind, int(offset), int(length), int(sequence), message, chunk_type,
+                                  int(lost_samples), int(lost_frames)))
+        self._anchors.append(None)
+
+    def date_losses(self, sample_t: np.ndarray, frame_t: np.ndarray) -> None:
+        """The time range of each loss: from the last recovered timestamp before it to the first after it, in
+        the body frames for a BODY chunk, in the device samples otherwise; NaN at an end of the recording."""
+        for d, a in zip(self.damage, self._anchors):
+            if a is None:
+                continue
+            body = d.chunk_type == TYPE_BODY or (len(sample_t) == 0 and len(frame_t) > 0)
+            t, before, after = (frame_t, a[1], a[3]) if body else (sample_t, a[0], a[2])
+            if before > 0:
+                d.lost_from = float(t[before - 1])
+            if after < len(t):
+                d.lost_to = float(t[after])
+
+
+def _claimed_content(data: bytes, pos: int, failure: str, type_: bytes, length: int):
+    """(type, samples, frames) a failed chunk's header says it held: its type when it names a known one, and its
+    record count when the record table at the start of its payload agrees with its length (the writer's claim:
+    nothing of it was read)."""
+    if failure == "BadSync" or len(data) - pos < CHUNK_HEADER_SIZE:
+        return b"", -1, -1
+    if type_ in (TYPE_META, TYPE_END):
+        return type_, 0, 0
+    if type_ not in (TYPE_DEVICES, TYPE_BODY):
+        return b"", -1, -1
+    if failure == "BadLength":
+        return type_, -1, -1
+    at = pos + CHUNK_HEADER_SIZE
+    if len(data) - at < RECORD_TABLE_HEADER_SIZE:
+        return type_, -1, -1
+    n, size = struct.unpack_from("<IH", data, at)
+    min_size = SAMPLE_DTYPE.itemsize if type_ == TYPE_DEVICES else BODY_DTYPE.itemsize
+    if size < min_size or RECORD_TABLE_HEADER_SIZE + n * size != length:
+        return type_, -1, -1
+    return (type_, n, 0) if type_ == TYPE_DEVICES else (type_, 0, n)
+
+
+def _positions_in_bounds(p: np.ndarray) -> np.ndarray:
+    """Per record, all coordinates within +-MAX_ABS_POSITION (compared in float32, as the C# reader)."""
+    axes = tuple(range(1, p.ndim))
+    return (np.abs(p) <= np.float32(MAX_ABS_POSITION)).all(axis=axes)
+
+
+def _time_in_bounds(t: np.ndarray) -> np.ndarray:
+    return (t >= -MAX_ABS_TIMESTAMP) & (t <= MAX_ABS_TIMESTAMP)
 
 
 def _record_table(payload: bytes, min_size: int):
@@ -565,7 +733,7 @@ def _read_samples(payload, sequence, pos, st: _State) -> bool:
     chunk_bytes = CHUNK_OVERHEAD + len(payload)
     n, size, why = _record_table(payload, SAMPLE_DTYPE.itemsize)
     if why:
-        st.add("MalformedPayload", pos, chunk_bytes, sequence, "DEVS: " + why)
+        st.add("MalformedPayload", pos, chunk_bytes, sequence, "DEVS: " + why, TYPE_DEVICES)
         return False
     rec = _records(payload, n, size, SAMPLE_DTYPE)
     limit = len(st.metadata.devices) if st.metadata is not None else MAX_DEVICES
@@ -573,25 +741,32 @@ def _read_samples(payload, sequence, pos, st: _State) -> bool:
     if len(bad_device):
         i = int(bad_device[0])
         st.add("MalformedPayload", pos, chunk_bytes, sequence,
-               f"DEVS: record {i} names device {int(rec['device'][i])}, the session has {limit}")
+               f"DEVS: record {i} names device {int(rec['device'][i])}, the session has {limit}", TYPE_DEVICES, n, 0)
         return False
     rec["flags"] &= 1
     good_t = np.isfinite(rec["t"])
-    bad_pos = ~np.isfinite(rec["pos"]).all(axis=1)
+    finite_pos = np.isfinite(rec["pos"]).all(axis=1)
     bad_rot = ~np.isfinite(rec["rot"]).all(axis=1)
-    rec["pos"][bad_pos] = 0.0
-    rec["flags"][bad_pos] = 0
+    # Finite but impossible (a stray exponent): no headset is 10 km away or 4 months into a session.
+    out_of_bounds = good_t & (~_time_in_bounds(rec["t"]) | (finite_pos & ~_positions_in_bounds(rec["pos"])))
+    keep = good_t & ~out_of_bounds
+    rec["pos"][~finite_pos] = 0.0
+    rec["flags"][~finite_pos] = 0
     rec["rot"][bad_rot] = (0.0, 0.0, 0.0, 1.0)
-    dropped = int((~good_t).sum())
-    repaired = int(((bad_pos | bad_rot) & good_t).sum())
-    rec = rec[good_t]
+    dropped, oob = int((~good_t).sum()), int(out_of_bounds.sum())
+    repaired = int(((~finite_pos | bad_rot) & keep).sum())
+    rec = rec[keep]
     if len(rec):
         st.max_device = max(st.max_device, int(rec["device"].max()))
+    first = st.sample_count
     st.samples.append(rec)
+    st.sample_count += len(rec)
     st.recorded_samples += n
-    if dropped + repaired:
-        st.add("InvalidValues", pos, chunk_bytes, sequence,
-               f"DEVS: {dropped} samples with a non-finite timestamp dropped, {repaired} with non-finite position or rotation repaired")
+    if dropped + repaired + oob:
+        st.add_around("InvalidValues", pos, chunk_bytes, sequence,
+                      f"DEVS: {dropped} samples with a non-finite timestamp dropped, {repaired} with non-finite position or rotation repaired"
+                      + (f", {oob} with a timestamp or position out of bounds dropped" if oob else ""),
+                      TYPE_DEVICES, dropped + oob, 0, first, st.frame_count)
     return True
 
 
@@ -599,27 +774,35 @@ def _read_frames(payload, sequence, pos, st: _State) -> bool:
     chunk_bytes = CHUNK_OVERHEAD + len(payload)
     n, size, why = _record_table(payload, BODY_DTYPE.itemsize)
     if why:
-        st.add("MalformedPayload", pos, chunk_bytes, sequence, "BODY: " + why)
+        st.add("MalformedPayload", pos, chunk_bytes, sequence, "BODY: " + why, TYPE_BODY)
         return False
     rec = _records(payload, n, size, BODY_DTYPE)
     ok = (np.isfinite(rec["t"]) & np.isfinite(rec["root"]).all(axis=1)
           & np.isfinite(rec["joints"]).all(axis=(1, 2)) & np.isfinite(rec["local_rot"]).all(axis=(1, 2)))
-    st.frames.append(rec[ok])
+    in_bounds = _time_in_bounds(rec["t"]) & _positions_in_bounds(rec["root"]) & _positions_in_bounds(rec["joints"])
+    keep = ok & in_bounds
+    first = st.frame_count
+    st.frames.append(rec[keep])
+    st.frame_count += int(keep.sum())
     st.recorded_frames += n
-    dropped = int((~ok).sum())
-    if dropped:
-        st.add("InvalidValues", pos, chunk_bytes, sequence, f"BODY: {dropped} frames with non-finite values dropped")
+    dropped, oob = int((~ok).sum()), int((ok & ~in_bounds).sum())
+    if dropped + oob:
+        st.add_around("InvalidValues", pos, chunk_bytes, sequence,
+                      f"BODY: {dropped} frames with non-finite values dropped"
+                      + (f", {oob} with a timestamp or position out of bounds dropped" if oob else ""),
+                      TYPE_BODY, 0, dropped + oob, st.sample_count, first)
     return True
 
 
 def _dispatch(payload: bytes, type_: bytes, sequence: int, pos: int, st: _State) -> bool:
     if type_ == TYPE_META:
         if st.metadata is not None:
-            st.add("UnexpectedChunk", pos, CHUNK_OVERHEAD + len(payload), sequence, "a second META chunk; the first one is kept")
+            st.add_untimed("UnexpectedChunk", pos, CHUNK_OVERHEAD + len(payload), sequence,
+                           "a second META chunk; the first one is kept", type_)
             return False
         meta, why = decode_metadata(payload)
         if meta is None:
-            st.add("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence, "META: " + why)
+            st.add_untimed("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence, "META: " + why, type_)
             return False
         st.metadata = meta
         return True
@@ -630,7 +813,8 @@ def _dispatch(payload: bytes, type_: bytes, sequence: int, pos: int, st: _State)
     if type_ == TYPE_END:
         st.saw_end = True
         if len(payload) < 8:
-            st.add("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence, f"END payload has {len(payload)} bytes, needs 8")
+            st.add_untimed("MalformedPayload", pos, CHUNK_OVERHEAD + len(payload), sequence,
+                           f"END payload has {len(payload)} bytes, needs 8", type_)
             return False
         st.end_counts = struct.unpack_from("<II", payload, 0)
         st.end_offset, st.end_sequence = pos, sequence
@@ -648,12 +832,12 @@ def read_bytes(data: bytes) -> ReadResult:
     st = _State()
     minor = 0
     if len(data) < HEADER_SIZE:
-        st.add("HeaderCorrupt", 0, len(data), -1,
+        st.add_untimed("HeaderCorrupt", 0, len(data), -1,
                f"file header cut off after {len(data)} of {HEADER_SIZE} bytes; version 1.0 assumed")
     else:
         major, minor_read = struct.unpack_from("<HH", data, 8)
         if crc32(data[:12]) != struct.unpack_from("<I", data, 12)[0]:
-            st.add("HeaderCorrupt", 0, HEADER_SIZE, -1,
+            st.add_untimed("HeaderCorrupt", 0, HEADER_SIZE, -1,
                    f"file header CRC wrong (version field reads {major}.{minor_read}); version 1.0 assumed")
         elif major != MAJOR_VERSION:
             raise SessionFormatError(f"session format version {major}.{minor_read} is not supported: "
@@ -665,7 +849,7 @@ def read_bytes(data: bytes) -> ReadResult:
     scanner: Optional[_ChunkScanner] = None
     while pos < len(data):
         if st.saw_end:
-            st.add("TrailingData", pos, len(data) - pos, -1, f"{len(data) - pos} bytes after the END chunk ignored")
+            st.add_untimed("TrailingData", pos, len(data) - pos, -1, f"{len(data) - pos} bytes after the END chunk ignored")
             break
         ok, type_, sequence, length, failure, why = _try_chunk(data, pos, scanner.crc_of if scanner else None)
         if scanner is None and (ok or failure == "CrcMismatch"):
@@ -685,7 +869,7 @@ def read_bytes(data: bytes) -> ReadResult:
         nxt = scanner.next_intact(pos + 1)
         lost = (len(data) if nxt < 0 else nxt) - pos
         tail = f"; nothing readable in the last {lost} bytes" if nxt < 0 else f"; skipped {lost} bytes, resumed at byte {nxt}"
-        st.add(failure, pos, lost, expected, why + tail)
+        st.add(failure, pos, lost, expected, why + tail, *_claimed_content(data, pos, failure, type_, length))
         if nxt < 0:
             break
         after_loss, pos = True, nxt
@@ -694,16 +878,18 @@ def read_bytes(data: bytes) -> ReadResult:
         st.metadata = SessionMetadata()
         for d in range(3, st.max_device + 1):
             st.metadata.devices.append(DeviceInfo(f"device{d}"))
-        st.add("MissingMetadata", HEADER_SIZE, 0, 0,
+        st.add_untimed("MissingMetadata", HEADER_SIZE, 0, 0,
                "no intact META chunk; defaults used (head, left, right; unknown rates, height and body shape)")
     if not st.saw_end:
         st.add("MissingEnd", len(data), 0, -1, "no END chunk: the recording was not closed")
     elif st.end_counts != (st.recorded_samples, st.recorded_frames):
-        st.add("CountMismatch", st.end_offset, 0, st.end_sequence,
-               f"END counts {st.end_counts[0]} samples and {st.end_counts[1]} frames, "
-               f"{st.recorded_samples} and {st.recorded_frames} were found")
+        st.add_untimed("CountMismatch", st.end_offset, 0, st.end_sequence,
+                       f"END counts {st.end_counts[0]} samples and {st.end_counts[1]} frames, "
+                       f"{st.recorded_samples} and {st.recorded_frames} were found", TYPE_END,
+                       max(0, st.end_counts[0] - st.recorded_samples), max(0, st.end_counts[1] - st.recorded_frames))
     samples = np.concatenate(st.samples) if st.samples else np.zeros(0, SAMPLE_DTYPE)
     frames = np.concatenate(st.frames) if st.frames else np.zeros(0, BODY_DTYPE)
+    st.date_losses(samples["t"], frames["t"])
     return ReadResult(Session(st.metadata, samples, frames), st.damage, st.chunks, minor, st.skipped_unknown, st.crc_bytes)
 
 
