@@ -14,7 +14,8 @@ namespace EgoMDM.Cli
             "  demo         reconstruct the bundled sample sessions: metrics, BVH and PNG filmstrips\n" +
             "  reconstruct  one session to a BVH file\n" +
             "  eval         metrics over sessions with ground truth\n" +
-            "  bench        per-frame latency and allocation of the pipeline\n\n" +
+            "  bench        per-frame latency and allocation of the pipeline\n" +
+            "  netsim       remote players: sessions streamed through a lossy network and rebuilt\n\n" +
             "exit codes: 0 ok, 1 usage, 2 input error, 3 model error\n";
 
         public static int Main(string[] args)
@@ -37,6 +38,7 @@ namespace EgoMDM.Cli
                     case "eval": return EvalCommand.Run(args);
                     case "bench": return BenchCommand.Run(args);
                     case "grip": return GripCommand.Run(args);
+                    case "netsim": return NetSimCommand.Run(args);
                     default:
                         Console.Error.Write($"egomdm: unknown command '{args[0]}'.\n\n" + Usage);
                         return ExitCode.Usage;

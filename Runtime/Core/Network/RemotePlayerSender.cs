@@ -3,15 +3,18 @@ using System;
 namespace EgoMDM.Core
 {
     /// <summary>
-    /// The sending side of a remote player: numbers its frames and decides when the body message goes out (at the
-    /// start, after <see cref="SetBody"/>, and every <see cref="bodyInterval"/> seconds for late joiners and lost
-    /// copies). Blittable, allocation-free; the caller's netcode sends the bytes (frames unreliable, unordered).
+    /// The sending side of a remote player: numbers its frames and decides when the body message goes out (with
+    /// each of the first <see cref="BodyRepeats"/> frames after <see cref="SetBody"/>, so that one lost copy does
+    /// not leave the receiver on the default body for an interval, then every <see cref="bodyInterval"/> seconds for
+    /// late joiners). Blittable, allocation-free; the caller's netcode sends the bytes (frames unreliable, unordered).
     /// </summary>
     [Serializable]
     public struct RemotePlayerSender
     {
         /// <summary>How often the body is repeated by default (s).</summary>
         public const double DefaultBodyInterval = 1.0;
+        /// <summary>Copies of a new body sent with consecutive frames.</summary>
+        public const int BodyRepeats = 3;
 
         /// <summary>Seconds between repeats of the body message.</summary>
         public double bodyInterval;
@@ -20,7 +23,8 @@ namespace EgoMDM.Core
         double _lastBodyTime;
         ushort _sequence;
         byte _revision;
-        bool _hasBody, _bodyPending;
+        int _bodyPending;
+        bool _hasBody;
 
         public static RemotePlayerSender Create(double bodyInterval = DefaultBodyInterval) =>
             new RemotePlayerSender { bodyInterval = bodyInterval };
@@ -38,13 +42,13 @@ namespace EgoMDM.Core
             if (_hasBody) _revision++;
             _body = shape;
             _hasBody = true;
-            _bodyPending = true;
+            _bodyPending = BodyRepeats;
             return true;
         }
 
         /// <summary>Whether a body message should go out with the frame at <paramref name="time"/>.</summary>
         public readonly bool BodyDue(double time) =>
-            _hasBody && (_bodyPending || !(time - _lastBodyTime < (bodyInterval > 0 ? bodyInterval : DefaultBodyInterval)));
+            _hasBody && (_bodyPending > 0 || !(time - _lastBodyTime < (bodyInterval > 0 ? bodyInterval : DefaultBodyInterval)));
 
         /// <summary>Writes the body message (see <see cref="PlayerMessage.WriteBody"/>) and restarts its interval;
         /// 0 bytes without a body or with too short a span.</summary>
@@ -54,7 +58,7 @@ namespace EgoMDM.Core
             int n = PlayerMessage.WriteBody(_body, _revision, destination);
             if (n > 0)
             {
-                _bodyPending = false;
+                if (_bodyPending > 0) _bodyPending--;
                 _lastBodyTime = time;
             }
             return n;
