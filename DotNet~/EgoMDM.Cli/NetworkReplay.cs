@@ -1,5 +1,4 @@
 using System;
-using System.Collections.Generic;
 using EgoMDM.Core;
 
 namespace EgoMDM.Cli
@@ -28,7 +27,8 @@ namespace EgoMDM.Cli
     }
 
     /// <summary>
-    /// Replays a recorded session as a remote player's stream: its device samples, grouped into frames, go through a
+    /// Replays a recorded session as a remote player's stream: its device samples, grouped into frames
+    /// (<see cref="SessionFrames"/>), go through a
     /// <see cref="RemotePlayerSender"/>, a seeded <see cref="LossyChannel"/> and a <see cref="RemotePlayerReceiver"/>
     /// into a <see cref="DeviceGatherer"/> and a <see cref="BodyTracker"/>, as on the receiving player's machine.
     /// The receiving game loop runs at <see cref="LoopRate"/>; both machines share one clock (the receiver does not
@@ -51,7 +51,7 @@ namespace EgoMDM.Cli
             var result = new NetworkReplayResult { Name = name, Frames = frames, Joints = new Vec3[frames * Skeleton.JointCount] };
             if (frames == 0) return result;
 
-            List<double> frameTimes = GroupFrames(session.samples, out List<DeviceReading[]> frameReadings);
+            var stream = new SessionFrames(session);
             tracker.Reset(noiseSeed);
             tracker.SetShape(BodyShape.Default);
             tracker.SetTickOrigin(times[0]);
@@ -72,7 +72,7 @@ namespace EgoMDM.Cli
             double lagSum = 0;
 
             double end = times[frames - 1];
-            double start = Math.Min(times[0], frameTimes.Count > 0 ? frameTimes[0] : times[0]);
+            double start = stream.Count > 0 ? Math.Min(times[0], stream.StartTime) : times[0];
             int next = 0;
             // Long enough for the slowest channel and the largest playback delay to deliver the last frame.
             double stop = end + channelSettings.latency + channelSettings.jitter + receiverSettings.maxDelay + receiverSettings.playbackDelay + 0.5;
@@ -80,11 +80,11 @@ namespace EgoMDM.Cli
             {
                 double local = start + step / LoopRate;
                 if (local > stop) break;
-                while (next < frameTimes.Count && frameTimes[next] <= local)
+                while (next < stream.Count && stream.Time(next) <= local)
                 {
-                    double t = frameTimes[next];
+                    double t = stream.Time(next);
                     if (sender.BodyDue(t)) Send(channel, buffer, sender.WriteBody(t, buffer), t, result);
-                    Send(channel, buffer, sender.WriteFrame(t, frameReadings[next], buffer), t, result);
+                    Send(channel, buffer, sender.WriteFrame(t, stream.Readings(next), buffer), t, result);
                     next++;
                 }
                 int n;
@@ -124,7 +124,7 @@ namespace EgoMDM.Cli
                 result.UnplayedFrames++;
                 if (f > result.FirstFrame) result.Joints.AsSpan((f - 1) * Skeleton.JointCount, Skeleton.JointCount).CopyTo(result.Joints.AsSpan(f * Skeleton.JointCount, Skeleton.JointCount));
             }
-            result.Seconds = frameTimes.Count > 1 ? frameTimes[frameTimes.Count - 1] - frameTimes[0] + 1.0 / 60.0 : 0;
+            result.Seconds = stream.Duration;
             result.MeanLag = result.Reads > 0 ? lagSum / result.Reads : double.NaN;
             result.Receiver = receiver.Counters;
             result.ChannelLost = channel.Lost;
@@ -143,41 +143,6 @@ namespace EgoMDM.Cli
             result.Bytes += n;
         }
 
-        /// <summary>
-        /// The session's samples as a headset's frames: samples of one timestamp form a frame (a device without one
-        /// keeps its last reading); an untracked sample is sent as tracked rotation only, as a runtime reports a
-        /// controller that lost its position.
-        /// </summary>
-        static List<double> GroupFrames(DeviceSample[] samples, out List<DeviceReading[]> readings)
-        {
-            var order = new List<DeviceSample>(samples);
-            order.Sort((a, b) => a.pose.timestamp.CompareTo(b.pose.timestamp));
-            var times = new List<double>();
-            readings = new List<DeviceReading[]>();
-            var current = new DeviceReading[3];
-            for (int d = 0; d < 3; d++) current[d] = DeviceReading.Disconnected(0);
-            for (int i = 0; i < order.Count;)
-            {
-                double t = order[i].pose.timestamp;
-                if (double.IsNaN(t) || double.IsInfinity(t)) { i++; continue; }
-                for (; i < order.Count && order[i].pose.timestamp == t; i++)
-                {
-                    DeviceSample s = order[i];
-                    if (s.device < 0 || s.device > 2) continue;
-                    current[s.device] = new DeviceReading
-                    {
-                        connected = true,
-                        isTracked = s.pose.isTracked,
-                        trackingState = s.pose.isTracked ? DeviceTrackingFlags.PositionAndRotation : DeviceTrackingFlags.Rotation,
-                        position = s.pose.position,
-                        rotation = s.pose.rotation,
-                        timestamp = t,
-                    };
-                }
-                times.Add(t);
-                readings.Add((DeviceReading[])current.Clone());
-            }
-            return times;
-        }
+
     }
 }

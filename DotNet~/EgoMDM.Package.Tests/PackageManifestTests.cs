@@ -1,3 +1,5 @@
+using System;
+using System.Collections.Generic;
 using System.IO;
 using System.Text.Json;
 using System.Text.RegularExpressions;
@@ -41,7 +43,15 @@ namespace EgoMDM.Package.Tests
         public void DeclaredSamplesExistUnderSamplesFolder()
         {
             var samples = Load("package.json").GetProperty("samples");
-            Assert.That(samples.GetArrayLength(), Is.EqualTo(2));
+            // Every folder under Samples~ is declared, once (an undeclared one never reaches a user).
+            var folders = new List<string>();
+            foreach (string d in Directory.GetDirectories(Path.Combine(PackageRoot.Path, "Samples~")))
+                folders.Add("Samples~/" + Path.GetFileName(d));
+            var declared = new List<string>();
+            foreach (var s in samples.EnumerateArray()) declared.Add(s.GetProperty("path").GetString());
+            folders.Sort(StringComparer.Ordinal);
+            declared.Sort(StringComparer.Ordinal);
+            Assert.That(declared, Is.EqualTo(folders));
             foreach (var s in samples.EnumerateArray())
             {
                 string path = s.GetProperty("path").GetString();
