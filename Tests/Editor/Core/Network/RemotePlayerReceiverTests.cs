@@ -436,6 +436,22 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void PlaybackNeverGoesBackEvenWhenTheCallersClockDoes()
+        {
+            var r = new RemotePlayerReceiver(Fixed());
+            List<byte[]> stream = Stream(60);
+            for (int i = 0; i < 60; i++) r.Receive(stream[i], SendTime(i) + Latency);
+            double local = SendTime(30) + Latency + Delay;
+            DeviceReading[] first = ReadAt(r, local);
+            double playback = r.PlaybackTime;
+            DeviceReading[] back = ReadAt(r, local - 0.2);
+            Assert.AreEqual(playback, r.PlaybackTime, "held, not rewound");
+            Assert.AreEqual(first[0].position, back[0].position);
+            ReadAt(r, local + 0.05);
+            Assert.AreEqual(playback + 0.05, r.PlaybackTime, 1e-9, "and it goes on from where it was");
+        }
+
+        [Test]
         public void AFullBufferPushesOutTheOldest()
         {
             var r = new RemotePlayerReceiver(Fixed());
