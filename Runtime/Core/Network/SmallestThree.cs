@@ -54,7 +54,8 @@ namespace EgoMDM.Core
         public static bool TryUnpack(uint packed, out Quat q)
         {
             int largest = (int)(packed >> (3 * Bits)) & 3;
-            Span<float> c = stackalloc float[4];
+            // Four locals rather than a stackalloc'd span: Burst-friendly and allocation-free everywhere.
+            float c0 = 0f, c1 = 0f, c2 = 0f, c3 = 0f;
             float sum = 0f, biggest = 0f;
             bool invalid = false;
             int shift = 2 * Bits;
@@ -64,7 +65,7 @@ namespace EgoMDM.Core
                 uint code = (packed >> shift) & Max;
                 if (code == Max) invalid = true;
                 float v = ((int)code - (int)Mid) * Step;
-                c[i] = v;
+                if (i == 0) c0 = v; else if (i == 1) c1 = v; else if (i == 2) c2 = v; else c3 = v;
                 sum += v * v;
                 biggest = MathF.Max(biggest, MathF.Abs(v));
                 shift -= Bits;
@@ -77,8 +78,8 @@ namespace EgoMDM.Core
                 q = Quat.Identity;
                 return false;
             }
-            c[largest] = w;
-            q = Quat.NormalizeSafe(new Quat(c[0], c[1], c[2], c[3]));
+            if (largest == 0) c0 = w; else if (largest == 1) c1 = w; else if (largest == 2) c2 = w; else c3 = w;
+            q = Quat.NormalizeSafe(new Quat(c0, c1, c2, c3));
             return true;
         }
 
