@@ -60,15 +60,17 @@ namespace EgoMDM.Samples.RemotePlayers
                 Debug.LogError($"Remote players demo: player {(char)('A' + index)} needs a session, a remote body and its remote player source.", this);
                 return false;
             }
+            Session session;
             try
             {
-                p.frames = new SessionFrames(SessionReader.Read(p.session.bytes).Session);
+                session = SessionReader.Read(p.session.bytes).Session;
             }
             catch (SessionFormatException e)
             {
                 Debug.LogError($"Remote players demo: {p.session.name} is not a session ({e.Message}).", this);
                 return false;
             }
+            p.frames = new SessionFrames(session);
             if (p.frames.Count < 2)
             {
                 Debug.LogError($"Remote players demo: {p.session.name} has no device frames to replay.", this);
@@ -77,7 +79,7 @@ namespace EgoMDM.Samples.RemotePlayers
             var settings = new LossyChannelSettings { loss = m_LossPercent / 100.0, latency = m_LatencyMs / 1000.0, jitter = m_JitterMs / 1000.0 };
             p.channel = new LossyChannel(settings, (ulong)(m_Seed * 2 + index));
             p.sender = RemotePlayerSender.Create();
-            p.sender.SetBody(SessionShape(p.session.bytes));
+            p.sender.SetBody(SessionShape(session.metadata));
             p.next = 0;
             p.loopStart = Time.realtimeSinceStartupAsDouble;
             p.bodyChanges = 0;
@@ -88,9 +90,8 @@ namespace EgoMDM.Samples.RemotePlayers
         }
 
         /// <summary>The recorded body, else the default one scaled to the recorded height.</summary>
-        static BodyShape SessionShape(byte[] bytes)
+        static BodyShape SessionShape(SessionMetadata m)
         {
-            SessionMetadata m = SessionReader.Read(bytes).Session.metadata;
             if (m.restOffsets != null && m.restOffsets.Length == Skeleton.JointCount)
             {
                 BodyShape s = BodyShape.FromOffsets(m.restOffsets);
