@@ -70,6 +70,44 @@ namespace EgoMDM.Tests.Runtime
         }
 
         [Test]
+        public void AnAvatarOfAnotherSizeOnAScaledRootIsScaledOntoTheUsersJoints()
+        {
+            // The avatar is 0.6 of the user's size in its own units and its root is scaled by 1.25: 0.75 of the user
+            // as it stands in the scene, so scaling it to the user multiplies the root's scale by 1 / 0.75.
+            BodyShape user = BodyShape.Default;
+            Animator mannequin = Mannequin.Build(_root.transform, user.Scaled(0.6f));
+            mannequin.transform.localScale = Vector3.one * 1.25f;
+            Assert.IsTrue(HumanoidDriver.TryCreate(mannequin, out HumanoidDriver driver, out string error), error);
+            using (driver)
+            {
+                var space = new GameObject("Tracking Space").transform;
+                space.SetParent(_root.transform, false);
+                space.SetPositionAndRotation(new Vector3(-0.5f, 0f, 1f), Quaternion.Euler(0f, -60f, 0f));
+                var local = new Quat[Skeleton.JointCount];
+                for (int j = 0; j < local.Length; j++) local[j] = Quat.Identity;
+                local[16] = Rotation.FromAxisAngle(Vec3.UnitZ, 0.7f);   // the left arm down
+                local[19] = Rotation.FromAxisAngle(Vec3.UnitY, -0.9f);  // the right elbow bent
+                local[4] = Rotation.FromAxisAngle(Vec3.UnitX, 0.5f);    // the left knee bent
+                var pose = new BodyPose();
+                pose.SetFromLocal(user, new Vec3(0.4f, -LowestRestY(user) - 0.05f, -0.3f), local);
+                driver.mode = RetargetMode.ScaleAvatarToUser;
+                driver.Apply(pose, user, space);
+                Assert.That(mannequin.transform.localScale.y, Is.EqualTo(1.25f / 0.75f).Within(1e-3f), "the root's scale times the user's size over the avatar's");
+                for (int j = 0; j < Skeleton.JointCount; j++)
+                {
+                    Vector3 expected = space.TransformPoint(pose.Position(j).ToVector3());
+                    Vector3 actual = mannequin.GetBoneTransform(HumanoidBones.Of(j)).position;
+                    Assert.That((actual - expected).magnitude, Is.LessThan(1e-3f), HumanoidMap.BoneName(j));
+                }
+                Vector3 pelvis = space.TransformPoint(pose.Position(0).ToVector3());
+                Vector3 root = mannequin.transform.position;
+                // The space is turned about y only and stands at y = 0: its floor is the world's.
+                Assert.That(new Vector3(root.x - pelvis.x, 0f, root.z - pelvis.z).magnitude, Is.LessThan(1e-4f), "the root under the hips");
+                Assert.That(root.y, Is.EqualTo(0f).Within(1e-4f), "the root on the floor");
+            }
+        }
+
+        [Test]
         public void ANonFinitePoseLeavesTheAvatarAsItWas()
         {
             BodyShape shape = BodyShape.Default;

@@ -142,7 +142,8 @@ namespace EgoMDM.Core
         /// <see cref="RetargetMode.KeepAvatarProportions"/>: scale 1, the hips' height is the pelvis's scaled by the
         /// ratio of the avatar's and the user's hips height (leg length). Either way the root-space hips height is
         /// <c>floor + pelvis.y * avatarHips / userHips</c> and its horizontal position <c>pelvis.xz / scale</c>,
-        /// with the avatar root placed at the tracking space's origin. Spans shorter than 22 get what fits.
+        /// with the avatar root placed at the tracking space's origin and turned like it (<see cref="AvatarPlacement"/>
+        /// moves the root under the hips and gives the hips' tracking-space position). Spans shorter than 22 get what fits.
         /// </summary>
         public readonly void Apply(in BodyPose pose, in BodyShape user, RetargetMode mode, Span<Quat> boneRotations,
             out Vec3 hipsPosition, out float avatarScale)

@@ -5,7 +5,10 @@ using UnityEngine;
 namespace EgoMDM
 {
     /// <summary>
-    /// Reads a humanoid's rest pose, in the space of its Animator's transform, into an <see cref="AvatarRestPose"/>.
+    /// Reads a humanoid's rest pose, in the axes of its Animator's transform, into an <see cref="AvatarRestPose"/>.
+    /// Positions are in metres as the avatar stands in the scene (the root's world scale applied), the units
+    /// <see cref="HumanoidRetarget"/> measures heights in: so an imported model whose root is scaled gets its real
+    /// height, and the driver's factor multiplies the root's scale of that moment (<see cref="AvatarPlacement"/>).
     /// <para>
     /// The rest pose is the avatar's <see cref="HumanDescription.skeleton"/>: the pose Mecanim was configured with
     /// (the T-pose its importer enforces), which is what the body model's T-pose maps onto. The bones' current
@@ -30,6 +33,7 @@ namespace EgoMDM
             }
 
             Transform root = animator.transform;
+            Vector3 rootScale = root.lossyScale;
             for (int j = 0; j < bones.Length; j++)
             {
                 if (bones[j] == null)
@@ -38,7 +42,7 @@ namespace EgoMDM
                     continue;
                 }
                 RootSpacePose(bones[j], root, skeleton, out Vector3 position, out Quaternion rotation);
-                rest.SetBone(j, position.ToVec3(), rotation.ToQuat());
+                rest.SetBone(j, Vector3.Scale(rootScale, position).ToVec3(), rotation.ToQuat());
             }
             return rest;
         }

@@ -97,27 +97,25 @@ namespace EgoMDM
 
         /// <summary>
         /// Poses the avatar. <paramref name="pose"/> is in the local space of <paramref name="space"/> (world space when
-        /// null), with the floor at y = 0; <paramref name="user"/> is the user's body. The retargeting's bone rotations
-        /// and hips position are taken in that same space. The avatar's root is moved onto the floor under the hips,
-        /// turned like <paramref name="space"/> and scaled by the retargeting's factor (times its own scale at
-        /// creation; a scaled <paramref name="space"/> is not supported); the hips and the mapped bones are set in
-        /// world space. A non-finite hips position leaves the avatar as it was, a non-finite bone rotation that bone.
-        /// Allocation-free; does nothing after <see cref="Dispose"/> or once the avatar is destroyed.
+        /// null), with the floor at y = 0; <paramref name="user"/> is the user's body. The retargeting gives the bone
+        /// rotations and the hips in the avatar root's space (<see cref="HumanoidRetarget.Apply"/>);
+        /// <see cref="AvatarPlacement"/> puts that root on the floor under the hips, turned like
+        /// <paramref name="space"/> and scaled by the retargeting's factor times its own scale at creation (a scaled
+        /// <paramref name="space"/> is not supported), and says where the hips go; the hips and the mapped bones are
+        /// then set in world space. A non-finite hips position leaves the avatar as it was, a non-finite bone
+        /// rotation that bone. Allocation-free; does nothing after <see cref="Dispose"/> or once the avatar is destroyed.
         /// </summary>
         public void Apply(in BodyPose pose, in BodyShape user, Transform space)
         {
             if (_disposed || _root == null) return;
             _retarget.Apply(pose, user, mode, _rotations, out Vec3 hips, out float scale);
             // A non-finite result (a broken pose) would make Unity log an error per bone per frame: hold the last one.
-            if (!hips.IsFinite) return;
-            if (!(scale > 0f) || float.IsInfinity(scale)) scale = 1f;
+            if (!AvatarPlacement.TryPlace(hips, scale, out AvatarPlacement place)) return;
 
             Quaternion spaceRotation = space != null ? space.rotation : Quaternion.identity;
-            Vector3 hipsWorld = ToWorld(space, hips.ToVector3());
-            Vector3 floorWorld = ToWorld(space, new Vector3(hips.x, 0f, hips.z));
-
-            _root.SetPositionAndRotation(floorWorld, spaceRotation);
-            _root.localScale = _rootScale * scale;
+            Vector3 hipsWorld = ToWorld(space, place.hipsPosition.ToVector3());
+            _root.SetPositionAndRotation(ToWorld(space, place.rootPosition.ToVector3()), spaceRotation);
+            _root.localScale = _rootScale * place.rootScale;
             for (int i = 0; i < _order.Length; i++)
             {
                 int j = _order[i];

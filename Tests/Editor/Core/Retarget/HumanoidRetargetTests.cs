@@ -9,7 +9,7 @@ namespace EgoMDM.Tests
         const int N = Skeleton.JointCount;
 
         /// <summary>The body model's own rest pose as an avatar: joints at the shape's rest positions, standing on y = 0.</summary>
-        static AvatarRestPose BodyAsAvatar(in BodyShape shape, Random rng = null, float scale = 1f)
+        internal static AvatarRestPose BodyAsAvatar(in BodyShape shape, Random rng = null, float scale = 1f)
         {
             var rest = new AvatarRestPose();
             float lift = -MathF.Min(shape.RestPosition(10).y, shape.RestPosition(11).y);
@@ -42,7 +42,7 @@ namespace EgoMDM.Tests
             return rest;
         }
 
-        static BodyPose RandomPose(Random rng, in BodyShape shape)
+        internal static BodyPose RandomPose(Random rng, in BodyShape shape)
         {
             var local = new Quat[N];
             RandomPoses.Local(rng, shape, local);
@@ -51,7 +51,7 @@ namespace EgoMDM.Tests
             return pose;
         }
 
-        static HumanoidRetarget Create(in AvatarRestPose rest)
+        internal static HumanoidRetarget Create(in AvatarRestPose rest)
         {
             Assert.IsTrue(HumanoidRetarget.TryCreate(rest, out HumanoidRetarget r, out string error), error);
             Assert.IsNull(error);
@@ -62,7 +62,7 @@ namespace EgoMDM.Tests
         /// The avatar's bone positions in its root space as Unity's transform hierarchy computes them: each present
         /// bone keeps its rest offset in its present parent's local frame.
         /// </summary>
-        static Vec3[] AvatarFk(in AvatarRestPose rest, Quat[] bones, Vec3 hips)
+        internal static Vec3[] AvatarFk(in AvatarRestPose rest, Quat[] bones, Vec3 hips)
         {
             var q = new Vec3[N];
             q[0] = hips;
