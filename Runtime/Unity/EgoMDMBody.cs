@@ -17,9 +17,10 @@ namespace EgoMDM
     /// scene (<see cref="PoseDecodeScheduler"/>), and each avatar's <see cref="HumanoidDriver"/> writes the
     /// interpolated pose. Model, tracker, driver and buffers are made at OnEnable and released at OnDisable;
     /// frames allocate nothing.
-    /// <para>A wrong model (missing asset, names or sizes that do not fit egomdm.json), a non-humanoid Animator or
-    /// no device source logs one error and disables the component; a failing device source or a non-finite pose
-    /// logs one warning and holds the last pose.</para>
+    /// <para>A wrong model (missing asset, names or sizes that do not fit egomdm.json), a non-humanoid Animator, a
+    /// mannequin Mecanim refuses, or a network backend that fails while running logs one error and disables the
+    /// component; a failing device source, a non-finite pose or no tracked headset for
+    /// <see cref="NoHeadsetWarningSeconds"/> logs one warning and holds the last pose.</para>
     /// </summary>
     [AddComponentMenu("EgoMDM/EgoMDM Body")]
     [HelpURL(DocumentationUrl)]
@@ -28,6 +29,9 @@ namespace EgoMDM
     {
         /// <summary>The page that documents this component (Documentation~/unity-runtime.md).</summary>
         public const string DocumentationUrl = "https://github.com/egomdm/com.egomdm.body/blob/main/Documentation~/unity-runtime.md";
+
+        /// <summary>Seconds of running without a single pose (no tracked headset) before one warning says so.</summary>
+        public const double NoHeadsetWarningSeconds = 5.0;
 
         [SerializeField]
         [Tooltip("The humanoid avatar to drive; leave empty to build a mannequin of the user's size at enable.")]
@@ -77,8 +81,9 @@ namespace EgoMDM
         readonly StandingHeightCalibrator m_Calibrator = new StandingHeightCalibrator();
         bool m_Calibrating;
         double m_LastTime = double.NaN;
+        double m_FirstTime = double.NaN;
         bool m_Ready, m_Registered;
-        bool m_WarnedSource, m_WarnedPose;
+        bool m_WarnedSource, m_WarnedPose, m_WarnedNoHeadset;
 
         /// <summary>The humanoid to drive; null builds a mannequin at enable (<see cref="Mannequin.Build"/>). Takes
         /// effect at the next enable.</summary>
@@ -231,7 +236,15 @@ namespace EgoMDM
             Animator target = m_Animator;
             if (target == null)
             {
-                m_BuiltMannequin = Mannequin.Build(transform, m_UserShape);
+                try
+                {
+                    m_BuiltMannequin = Mannequin.Build(transform, m_UserShape);
+                }
+                catch (Exception e) when (e is ArgumentException || e is InvalidOperationException)
+                {
+                    error = $"no Animator is assigned and the mannequin could not be built ({e.Message}).";
+                    return false;
+                }
                 target = m_BuiltMannequin;
                 if (target == null) { error = "no Animator is assigned and no mannequin could be built."; return false; }
             }
@@ -250,8 +263,8 @@ namespace EgoMDM
             m_Gatherer = DeviceGatherer.Create();
             m_GripToWrist = GripToWrist.For(m_Settings.controllerProfile);
             m_Pose = BodyPose.Rest(m_UserShape, Vec3.Zero);
-            m_LastTime = double.NaN;
-            m_WarnedSource = m_WarnedPose = false;
+            m_LastTime = m_FirstTime = double.NaN;
+            m_WarnedSource = m_WarnedPose = m_WarnedNoHeadset = false;
             m_Calibrating = false;
             PoseDecodeScheduler.Register(this);
             m_Registered = true;
@@ -298,8 +311,25 @@ namespace EgoMDM
                 m_Tracker.AddSample(device, sample);
                 if (device == Device.Head && m_Calibrating) CalibrationStep(sample);
             }
-            m_Tracker.Update(time);
+            try
+            {
+                m_Tracker.Update(time);
+            }
+            catch (Exception e)
+            {
+                // The backend failed (a lost GPU device, a worker that cannot run): it will fail again every frame.
+                Debug.LogError($"EgoMDM Body '{name}': the model failed while running ({e.GetType().Name}: {e.Message}). The component disables itself.", this);
+                enabled = false;
+                return;
+            }
             m_LastTime = time;
+            if (double.IsNaN(m_FirstTime)) m_FirstTime = time;
+            if (!m_WarnedNoHeadset && !m_Tracker.HasPose && time - m_FirstTime > NoHeadsetWarningSeconds)
+            {
+                m_WarnedNoHeadset = true;
+                Debug.LogWarning($"EgoMDM Body '{name}': no tracked headset after {NoHeadsetWarningSeconds:0} s; the body waits " +
+                                 "for one (is an OpenXR runtime active, and OpenXR ticked in XR Plug-in Management?).", this);
+            }
         }
 
         /// <summary>Copies this frame's decode requests into <paramref name="destination"/>; returns how many.</summary>
@@ -328,7 +358,9 @@ namespace EgoMDM
             }
             m_Pose = display;
             m_Driver.Apply(m_Pose, m_UserShape, m_TrackingSpace);
-            poseUpdated?.Invoke(this);
+            // One avatar's failing listener must not keep the other avatars of the frame from being written.
+            try { poseUpdated?.Invoke(this); }
+            catch (Exception e) { Debug.LogException(e, this); }
         }
 
         static bool IsFinite(in BodyPose pose)

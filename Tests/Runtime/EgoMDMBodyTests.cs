@@ -35,6 +35,15 @@ namespace EgoMDM.Tests.Runtime
             };
         }
 
+        /// <summary>No XR device at all: every reading disconnected.</summary>
+        sealed class NoDevices : IDeviceSource
+        {
+            public void Read(Span<DeviceReading> readings)
+            {
+                for (int d = 0; d < readings.Length; d++) readings[d] = DeviceReading.Disconnected(0.0);
+            }
+        }
+
         GameObject m_Object;
 
         [TearDown]
@@ -44,7 +53,7 @@ namespace EgoMDM.Tests.Runtime
             m_Object = null;
         }
 
-        EgoMDMBody Create(WalkingSource source, bool withModel)
+        EgoMDMBody Create(IDeviceSource source, bool withModel)
         {
             m_Object = new GameObject("EgoMDMBodyTests");
             m_Object.SetActive(false);
@@ -96,18 +105,50 @@ namespace EgoMDM.Tests.Runtime
         }
 
         [Test]
+        public void NoHeadsetHoldsTheBodyWithOneWarning()
+        {
+            EgoMDMBody body = Create(new NoDevices(), true);
+            Assert.IsTrue(body.isReady);
+            Vec3 before = body.currentPose.Position((int)Joint.Head);
+            LogAssert.Expect(LogType.Warning, new Regex("no tracked headset after 5 s"));
+            for (int i = 0; i < 72 * 8; i++) body.Evaluate(10.0 + i / 72.0); // 8 s; one warning, not one per frame
+            LogAssert.NoUnexpectedReceived();
+            Assert.IsTrue(body.isReady, "still running, waiting for a headset");
+            Assert.AreEqual(before, body.currentPose.Position((int)Joint.Head), "the rest pose is held");
+        }
+
+        [Test]
+        public void AFailingPoseListenerIsLoggedAndTheBodyKeepsRunning()
+        {
+            var source = new WalkingSource();
+            EgoMDMBody body = Create(source, true);
+            int calls = 0;
+            body.poseUpdated += b => { calls++; throw new InvalidOperationException("listener failure"); };
+            LogAssert.ignoreFailingMessages = true; // one exception is logged per pose
+            try
+            {
+                Assert.DoesNotThrow(() => Run(body, source, 72, 0.0));
+            }
+            finally
+            {
+                LogAssert.ignoreFailingMessages = false;
+            }
+            Assert.Greater(calls, 30, "the listener is still called every pose");
+            Assert.IsTrue(body.isReady);
+        }
+
+        [Test]
         public void SteadyStateFramesAllocateNothing()
         {
             var source = new WalkingSource();
             EgoMDMBody body = Create(source, true);
             Assert.IsTrue(body.isReady);
             Run(body, source, 120, 0.0); // warm-up: first ticks, pools, job compilation
-            long before = GC.GetTotalMemory(false);
-            int collections = GC.CollectionCount(0);
-            Run(body, source, 240, 120 / 72.0);
-            long after = GC.GetTotalMemory(false);
-            Assert.AreEqual(collections, GC.CollectionCount(0), "no collection ran during the measured frames");
-            Assert.AreEqual(before, after, "bytes allocated over 240 frames after warm-up");
+            // The profiler's GC.Alloc marker on this thread (GetTotalMemory would also count the editor's other threads).
+            var allocations = new GcAllocations();
+            allocations.Measure(() => Run(body, source, 240, 120 / 72.0));
+            Assert.AreEqual(0, allocations.Count, "GC allocations over 240 frames after warm-up");
+            Assert.IsTrue(body.isReady, "still running");
         }
     }
 }

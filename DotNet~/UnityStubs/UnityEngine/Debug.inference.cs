@@ -4,5 +4,6 @@ namespace UnityEngine
     {
         public static void LogError(object message, Object context) { }
         public static void LogWarning(object message, Object context) { }
+        public static void LogException(System.Exception exception, Object context) { }
     }
 }

@@ -3,5 +3,6 @@ namespace UnityEngine
     public enum LogType
     {
         Error = 0,
+        Warning = 2,
     }
 }
