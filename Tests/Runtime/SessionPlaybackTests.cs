@@ -9,10 +9,10 @@ using UnityEngine.InputSystem;
 namespace EgoMDM.Tests.Runtime
 {
     /// <summary>
-    /// End to end: a bundled session played by fake Input System devices (headset and two controllers) drives the
-    /// package's body prefab, and the result is compared with the same prefab fed the session's samples directly
-    /// (<see cref="SessionDeviceSource"/>: the core's pipeline, with the same model and seed, and no Input System in
-    /// between). Both bodies evaluate at every sample time, so both see exactly the same samples.
+    /// End to end: a bundled session played by fake Input System devices (headset and two controllers, reporting the
+    /// grip poses the session's controllers come from) drives the package's body prefab, and the result is compared
+    /// with the same prefab fed the same readings without the Input System (<see cref="SessionDeviceSource"/>: the
+    /// same model, seed and pipeline). Both bodies evaluate at every sample time, so both see exactly the same samples.
     /// </summary>
     public class SessionPlaybackTests : InputTestFixture
     {
@@ -81,7 +81,7 @@ namespace EgoMDM.Tests.Runtime
 
         [TestCase("dataset-2_walk-turn-left_youthful_001.egosession")]
         [TestCase("martial_04.egosession")]
-        public void TheHumanoidFollowsASessionThroughTheInputSystemAsTheHeadlessPipelineDoes(string file)
+        public void TheHumanoidFollowsASessionThroughTheInputSystemAsWithoutIt(string file)
         {
             Session session = PackageAssets.LoadSession(file);
             DeviceSample[] samples = SessionDeviceSource.SortedSamples(session, TimeOffset);

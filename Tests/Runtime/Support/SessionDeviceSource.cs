@@ -43,14 +43,21 @@ namespace EgoMDM.Tests.Runtime
         public static DeviceReading ReadingOf(in DevicePose pose) =>
             XRReadings.Device(true, pose.isTracked, TrackingStateOf(pose.isTracked), pose.position, pose.rotation, pose.timestamp);
 
-        /// <summary>The session's samples sorted by time (stable, so same-time samples keep their order), shifted by <paramref name="offset"/>.</summary>
-        public static DeviceSample[] SortedSamples(Session session, double offset)
+        /// <summary>
+        /// The session's samples sorted by time (stable, so same-time samples keep their order), shifted by
+        /// <paramref name="offset"/>. Sessions hold the model's controller frames; a headset reports grip poses, so each
+        /// controller sample is turned back into the grip pose <see cref="GripToWrist.For"/>(<paramref name="profile"/>)
+        /// maps onto it: a body with that profile (the prefab's is Generic) gives the tracker the session's own samples.
+        /// </summary>
+        public static DeviceSample[] SortedSamples(Session session, double offset, ControllerProfile profile = ControllerProfile.Generic)
         {
+            GripToWrist grip = GripToWrist.For(profile);
             var list = new List<DeviceSample>(session.samples.Length);
             for (int i = 0; i < session.samples.Length; i++)
             {
                 DeviceSample s = session.samples[i];
                 if (s.device < 0 || s.device >= DevicePose.DeviceCount) continue;
+                s.pose = grip.Inverse((Device)s.device, s.pose);
                 s.pose.timestamp += offset;
                 list.Add(s);
             }
