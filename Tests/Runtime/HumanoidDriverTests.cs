@@ -48,12 +48,10 @@ namespace EgoMDM.Tests.Runtime
         {
             BodyShape shape = BodyShape.Default;
             Animator mannequin = Mannequin.Build(_root.transform, shape);
-            Assert.IsTrue(HumanoidDriver.TryCreate(mannequin, out HumanoidDriver driver, out string error), error);
+            HumanoidDriver driver = Drive(mannequin);
             using (driver)
             {
-                var space = new GameObject("Tracking Space").transform;
-                space.SetParent(_root.transform, false);
-                space.SetPositionAndRotation(new Vector3(1f, 0.2f, -2f), Quaternion.Euler(0f, 30f, 0f));
+                Transform space = TrackingSpace(new Vector3(1f, 0.2f, -2f), 30f);
                 BodyPose pose = BodyPose.Rest(shape, new Vec3(0.3f, shape.RestPosition(0).y - LowestRestY(shape), 0.5f));
                 foreach (RetargetMode mode in new[] { RetargetMode.ScaleAvatarToUser, RetargetMode.KeepAvatarProportions })
                 {
@@ -77,12 +75,10 @@ namespace EgoMDM.Tests.Runtime
             BodyShape user = BodyShape.Default;
             Animator mannequin = Mannequin.Build(_root.transform, user.Scaled(0.6f));
             mannequin.transform.localScale = Vector3.one * 1.25f;
-            Assert.IsTrue(HumanoidDriver.TryCreate(mannequin, out HumanoidDriver driver, out string error), error);
+            HumanoidDriver driver = Drive(mannequin);
             using (driver)
             {
-                var space = new GameObject("Tracking Space").transform;
-                space.SetParent(_root.transform, false);
-                space.SetPositionAndRotation(new Vector3(-0.5f, 0f, 1f), Quaternion.Euler(0f, -60f, 0f));
+                Transform space = TrackingSpace(new Vector3(-0.5f, 0f, 1f), -60f);
                 var local = new Quat[Skeleton.JointCount];
                 for (int j = 0; j < local.Length; j++) local[j] = Quat.Identity;
                 local[16] = Rotation.FromAxisAngle(Vec3.UnitZ, 0.7f);   // the left arm down
@@ -112,7 +108,7 @@ namespace EgoMDM.Tests.Runtime
         {
             BodyShape shape = BodyShape.Default;
             Animator mannequin = Mannequin.Build(_root.transform, shape);
-            Assert.IsTrue(HumanoidDriver.TryCreate(mannequin, out HumanoidDriver driver, out string error), error);
+            HumanoidDriver driver = Drive(mannequin);
             using (driver)
             {
                 driver.Apply(BodyPose.Rest(shape, new Vec3(0f, 1f, 0f)), shape, null);
@@ -134,7 +130,7 @@ namespace EgoMDM.Tests.Runtime
         {
             BodyShape shape = BodyShape.Default;
             Animator mannequin = Mannequin.Build(_root.transform, shape);
-            Assert.IsTrue(HumanoidDriver.TryCreate(mannequin, out HumanoidDriver driver, out string error), error);
+            HumanoidDriver driver = Drive(mannequin);
             BodyPose pose = BodyPose.Rest(shape, new Vec3(0f, 1f, 0f));
             driver.Apply(pose, shape, _root.transform);
             var allocations = new GcAllocations();
@@ -144,6 +140,20 @@ namespace EgoMDM.Tests.Runtime
             });
             Assert.AreEqual(0, allocations.Count);
             driver.Dispose();
+        }
+
+        static HumanoidDriver Drive(Animator humanoid)
+        {
+            Assert.IsTrue(HumanoidDriver.TryCreate(humanoid, out HumanoidDriver driver, out string error), error);
+            return driver;
+        }
+
+        Transform TrackingSpace(Vector3 position, float yawDegrees)
+        {
+            var space = new GameObject("Tracking Space").transform;
+            space.SetParent(_root.transform, false);
+            space.SetPositionAndRotation(position, Quaternion.Euler(0f, yawDegrees, 0f));
+            return space;
         }
 
         static float LowestRestY(in BodyShape shape)

@@ -14,14 +14,25 @@ namespace EgoMDM.Tests
     {
         const int N = Skeleton.JointCount;
 
-        /// <summary>The avatar's joints in the tracking space, as Unity's hierarchy puts them once the driver has set
-        /// the root's scale, the hips' position and the bones' rotations.</summary>
-        static Vec3[] PlacedJoints(in AvatarRestPose rest, Quat[] bones, Vec3 rootSpaceHips, in AvatarPlacement place)
+        /// <summary>
+        /// A random user's random pose retargeted onto the body model's rest at <paramref name="k"/> times the user's
+        /// size (random bone axes) and placed; <paramref name="joints"/> are the avatar's joints in the tracking
+        /// space, as Unity's hierarchy puts them once the driver has set the root's scale, the hips' position and
+        /// the bones' rotations.
+        /// </summary>
+        static AvatarPlacement RetargetAndPlace(Random rng, float k, RetargetMode mode, out BodyPose pose, out Vec3[] joints)
         {
-            Vec3[] q = HumanoidRetargetTests.AvatarFk(rest, bones, rootSpaceHips);
-            var world = new Vec3[N];
-            for (int j = 0; j < N; j++) world[j] = place.hipsPosition + (q[j] - q[0]) * place.rootScale;
-            return world;
+            BodyShape user = RandomPoses.Shape(rng);
+            AvatarRestPose rest = HumanoidRetargetTests.BodyAsAvatar(user, rng, k);
+            HumanoidRetarget r = HumanoidRetargetTests.Create(rest);
+            pose = HumanoidRetargetTests.RandomPose(rng, user);
+            var bones = new Quat[N];
+            r.Apply(pose, user, mode, bones, out Vec3 hips, out float scale);
+            Assert.IsTrue(AvatarPlacement.TryPlace(hips, scale, out AvatarPlacement place));
+            Vec3[] q = HumanoidRetargetTests.AvatarFk(rest, bones, hips);
+            joints = new Vec3[N];
+            for (int j = 0; j < N; j++) joints[j] = place.hipsPosition + (q[j] - q[0]) * place.rootScale;
+            return place;
         }
 
         [Test]
@@ -30,15 +41,8 @@ namespace EgoMDM.Tests
             var rng = new Random(11);
             foreach (float k in new[] { 0.5f, 0.8f, 1f, 1.3f, 2f })
             {
-                BodyShape user = RandomPoses.Shape(rng);
-                AvatarRestPose rest = HumanoidRetargetTests.BodyAsAvatar(user, rng, k);
-                HumanoidRetarget r = HumanoidRetargetTests.Create(rest);
-                BodyPose pose = HumanoidRetargetTests.RandomPose(rng, user);
-                var bones = new Quat[N];
-                r.Apply(pose, user, RetargetMode.ScaleAvatarToUser, bones, out Vec3 hips, out float scale);
-                Assert.IsTrue(AvatarPlacement.TryPlace(hips, scale, out AvatarPlacement place));
+                AvatarPlacement place = RetargetAndPlace(rng, k, RetargetMode.ScaleAvatarToUser, out BodyPose pose, out Vec3[] joints);
                 Assert.AreEqual(1f / k, place.rootScale, 1e-5f, "the root is scaled by the user's size over the avatar's");
-                Vec3[] joints = PlacedJoints(rest, bones, hips, place);
                 for (int j = 0; j < N; j++)
                     Assert.Less(Vec3.Distance(joints[j], pose.Position(j)), 1e-5f, "k " + k + " joint " + j);
                 Vec3 pelvis = pose.Position(0);
@@ -52,20 +56,13 @@ namespace EgoMDM.Tests
             var rng = new Random(12);
             foreach (float k in new[] { 0.5f, 1.3f, 2f })
             {
-                BodyShape user = RandomPoses.Shape(rng);
-                AvatarRestPose rest = HumanoidRetargetTests.BodyAsAvatar(user, rng, k);
-                HumanoidRetarget r = HumanoidRetargetTests.Create(rest);
-                BodyPose pose = HumanoidRetargetTests.RandomPose(rng, user);
-                var bones = new Quat[N];
-                r.Apply(pose, user, RetargetMode.KeepAvatarProportions, bones, out Vec3 hips, out float scale);
-                Assert.IsTrue(AvatarPlacement.TryPlace(hips, scale, out AvatarPlacement place));
+                AvatarPlacement place = RetargetAndPlace(rng, k, RetargetMode.KeepAvatarProportions, out BodyPose pose, out Vec3[] joints);
                 Assert.AreEqual(1f, place.rootScale);
                 Vec3 pelvis = pose.Position(0);
                 // Every joint k times the body's from the pelvis, the hips k times the pelvis's height: the feet on
                 // the floor wherever the user's are, the avatar over the user's pelvis.
                 Assert.Less(Vec3.Distance(place.hipsPosition, new Vec3(pelvis.x, k * pelvis.y, pelvis.z)), 1e-5f, "k " + k);
                 Assert.Less(Vec3.Distance(place.rootPosition, new Vec3(pelvis.x, 0f, pelvis.z)), 1e-5f);
-                Vec3[] joints = PlacedJoints(rest, bones, hips, place);
                 for (int j = 0; j < N; j++)
                     Assert.Less(Vec3.Distance(joints[j] - place.hipsPosition, (pose.Position(j) - pelvis) * k), 1e-5f, "k " + k + " joint " + j);
             }
