@@ -40,6 +40,10 @@ namespace EgoMDM.Tests.Runtime
                     Assert.AreEqual(first, readings[d].timestamp, "one frame's readings share the moment they were read");
                 }
                 Assert.That(first, Is.GreaterThan(0.0));
+                // realtimeSinceStartup is read live, not once per frame: a later read within the frame is later.
+                System.Threading.Thread.Sleep(5);
+                source.Read(readings);
+                Assert.That(readings[0].timestamp, Is.GreaterThan(first), "the next read's time");
             }
             finally
             {
