@@ -15,23 +15,9 @@ namespace EgoMDM
         /// <summary>The <see cref="HumanBodyBones"/> of a joint (0..21).</summary>
         public static HumanBodyBones Of(int joint) => s_Bones[joint];
 
-        /// <summary>Whether Mecanim lets a humanoid avatar leave this joint's bone unmapped.</summary>
-        public static bool IsOptional(int joint)
-        {
-            switch (s_Bones[joint])
-            {
-                case HumanBodyBones.UpperChest:
-                case HumanBodyBones.Chest:
-                case HumanBodyBones.Neck:
-                case HumanBodyBones.LeftShoulder:
-                case HumanBodyBones.RightShoulder:
-                case HumanBodyBones.LeftToes:
-                case HumanBodyBones.RightToes:
-                    return true;
-                default:
-                    return false;
-            }
-        }
+        /// <summary>Whether Mecanim lets a humanoid avatar leave this joint's bone unmapped: the core's rule
+        /// (<see cref="AvatarRestPose.IsOptional"/>), which the retargeting applies too.</summary>
+        public static bool IsOptional(int joint) => AvatarRestPose.IsOptional(joint);
 
         static HumanBodyBones[] Parse()
         {

@@ -42,6 +42,13 @@ namespace EgoMDM.Tests.Editor.Unity
         }
 
         [Test]
+        public void TheOptionalBonesAreTheOnesMecanimDoesNotRequire()
+        {
+            for (int j = 0; j < Skeleton.JointCount; j++)
+                Assert.AreEqual(!HumanTrait.RequiredBone((int)HumanoidBones.Of(j)), HumanoidBones.IsOptional(j), HumanoidMap.BoneName(j));
+        }
+
+        [Test]
         public void AnInvalidShapeIsRefusedWithAClearError()
         {
             BodyShape broken = BodyShape.Default;
