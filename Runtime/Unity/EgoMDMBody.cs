@@ -11,7 +11,7 @@ namespace EgoMDM
 {
     /// <summary>
     /// A full-body humanoid from a headset and two controllers. Each frame: the device source's readings are
-    /// gathered (<see cref="DeviceGatherer"/>), moved from grip to wrist, fed to the core's
+    /// gathered, the controllers moved from grip to wrist and fed (<see cref="DeviceFeed"/>) to the core's
     /// <see cref="BodyTracker"/>, which runs every due 60 Hz tick (signals, the Sentis encoder and denoiser) and
     /// leaves a decode request; in LateUpdate one Burst job decodes and solves the IK of every avatar in the
     /// scene (<see cref="PoseDecodeScheduler"/>), and each avatar's <see cref="HumanoidDriver"/> writes the
@@ -71,8 +71,7 @@ namespace EgoMDM
         BodyTracker m_Tracker;
         HumanoidDriver m_Driver;
         Animator m_BuiltMannequin;
-        DeviceGatherer m_Gatherer;
-        GripToWrist m_GripToWrist;
+        DeviceFeed m_Feed;
         BodyShape m_UserShape;
         BodyPose m_Pose;
         readonly DeviceReading[] m_Readings = new DeviceReading[DevicePose.DeviceCount];
@@ -260,8 +259,7 @@ namespace EgoMDM
                 error = "no device source: assign deviceSource, or install OpenXR so that the default XR source exists.";
                 return false;
             }
-            m_Gatherer = DeviceGatherer.Create();
-            m_GripToWrist = GripToWrist.For(m_Settings.controllerProfile);
+            m_Feed = DeviceFeed.Create(GripToWrist.For(m_Settings.controllerProfile));
             m_Pose = BodyPose.Rest(m_UserShape, Vec3.Zero);
             m_LastTime = m_FirstTime = double.NaN;
             m_WarnedSource = m_WarnedPose = m_WarnedNoHeadset = false;
@@ -302,15 +300,8 @@ namespace EgoMDM
                 m_WarnedSource = true;
                 for (int d = 0; d < readings.Length; d++) readings[d] = DeviceReading.Disconnected(time);
             }
-            m_Gatherer.Gather(readings, m_Samples, m_Fresh);
-            for (int d = 0; d < DevicePose.DeviceCount; d++)
-            {
-                if (!m_Fresh[d]) continue;
-                var device = (Device)d;
-                DevicePose sample = device == Device.Head ? m_Samples[d] : m_GripToWrist.Apply(device, m_Samples[d]);
-                m_Tracker.AddSample(device, sample);
-                if (device == Device.Head && m_Calibrating) CalibrationStep(sample);
-            }
+            m_Feed.Feed(readings, m_Samples, m_Fresh, m_Tracker);
+            if (m_Calibrating && m_Fresh[(int)Device.Head]) CalibrationStep(m_Samples[(int)Device.Head]);
             try
             {
                 m_Tracker.Update(time);
