@@ -105,6 +105,33 @@ namespace EgoMDM.Tests.Runtime
         }
 
         [Test]
+        public void ANewHeightReachesBothTheDecodedBodyAndTheAvatarsScale()
+        {
+            var source = new WalkingSource();
+            EgoMDMBody body = Create(source, true);
+            Run(body, source, 72, 0.0);
+            Animator[] animators = body.gameObject.GetComponentsInChildren<Animator>(true);
+            Assert.AreEqual(1, animators.Length, "the mannequin built at enable");
+            Animator mannequin = animators[0];
+            Assert.That(mannequin.transform.localScale.y, Is.EqualTo(1f).Within(1e-3f), "a mannequin of the user's size");
+
+            float h0 = BodyShape.Default.Height, h1 = 1.95f;
+            Assert.IsTrue(body.SetUserHeight(h1));
+            Assert.AreEqual(h1, body.userShape.Height, 1e-3f);
+            Run(body, source, 72, 1.0);
+            // The tracker decodes with the new body (Sample's forward kinematics keep its bone lengths exactly)...
+            BodyShape shape = body.userShape;
+            for (int j = 1; j < Skeleton.JointCount; j++)
+            {
+                float bone = (body.currentPose.Position(j) - body.currentPose.Position(Skeleton.Parent(j))).Length;
+                Assert.AreEqual(shape.BoneLength(j), bone, 1e-3f, "bone of " + HumanoidMap.BoneName(j));
+            }
+            // ...and the driver scales the mannequin (built at the old height) by the ratio of the height spans.
+            float expected = (h1 - BodyShape.HeightMargin) / (h0 - BodyShape.HeightMargin);
+            Assert.That(mannequin.transform.localScale.y, Is.EqualTo(expected).Within(0.02f * expected));
+        }
+
+        [Test]
         public void NoHeadsetHoldsTheBodyWithOneWarning()
         {
             EgoMDMBody body = Create(new NoDevices(), true);
