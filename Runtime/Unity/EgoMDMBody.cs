@@ -79,6 +79,7 @@ namespace EgoMDM
         readonly bool[] m_Fresh = new bool[DevicePose.DeviceCount];
         readonly StandingHeightCalibrator m_Calibrator = new StandingHeightCalibrator();
         bool m_Calibrating;
+        double m_CalibrationStart = double.NaN;
         double m_LastTime = double.NaN;
         double m_FirstTime = double.NaN;
         bool m_Ready, m_Registered;
@@ -158,20 +159,33 @@ namespace EgoMDM
         /// Measures the user's height from the headset while they stand still and look ahead
         /// (<see cref="StandingHeightCalibrator"/>; the tracking space's origin must be on the floor); when it
         /// succeeds the height is applied as by <see cref="SetUserHeight"/> and <see cref="heightCalibrated"/> is
-        /// raised. Frames during a measurement may allocate the calibrator's refusal messages.
+        /// raised. A measurement that has not succeeded after <see cref="HeightCalibrationTimeoutSeconds"/> of headset
+        /// samples stops with one warning giving the calibrator's last reason (the height is unchanged). Frames during
+        /// a measurement may allocate the calibrator's refusal messages.
         /// </summary>
         public void StartHeightCalibration()
         {
             m_Calibrator.Clear();
             m_Calibrating = true;
+            m_CalibrationStart = double.NaN;
         }
+
+        /// <summary>Seconds of headset samples after which an unsuccessful height measurement gives up.</summary>
+        public const double HeightCalibrationTimeoutSeconds = 10.0;
 
         public void CancelHeightCalibration() => m_Calibrating = false;
 
         void CalibrationStep(in DevicePose hmd)
         {
             m_Calibrator.Add(hmd);
-            if (!m_Calibrator.TryCalibrate(out _, out float height, out _)) return;
+            if (double.IsNaN(m_CalibrationStart)) m_CalibrationStart = hmd.timestamp;
+            if (!m_Calibrator.TryCalibrate(out _, out float height, out string refusal))
+            {
+                if (hmd.timestamp - m_CalibrationStart < HeightCalibrationTimeoutSeconds) return;
+                m_Calibrating = false;
+                Debug.LogWarning($"EgoMDM Body '{name}': the height measurement gave up after {HeightCalibrationTimeoutSeconds:0} s ({refusal}); the height is unchanged.", this);
+                return;
+            }
             m_Calibrating = false;
             if (SetUserHeight(height)) heightCalibrated?.Invoke(this);
         }

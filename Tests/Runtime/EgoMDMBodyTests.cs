@@ -132,6 +132,22 @@ namespace EgoMDM.Tests.Runtime
         }
 
         [Test]
+        public void AHeightMeasurementOfAWalkingUserGivesUpWithOneWarning()
+        {
+            var source = new WalkingSource();
+            EgoMDMBody body = Create(source, true);
+            float before = body.userShape.Height;
+            bool calibrated = false;
+            body.heightCalibrated += b => calibrated = true;
+            body.StartHeightCalibration();
+            LogAssert.Expect(LogType.Warning, new Regex("height measurement gave up after 10 s"));
+            Run(body, source, 72 * 12, 0.0);
+            Assert.IsFalse(body.isCalibratingHeight, "stopped");
+            Assert.IsFalse(calibrated);
+            Assert.AreEqual(before, body.userShape.Height, "the height is unchanged");
+        }
+
+        [Test]
         public void NoHeadsetHoldsTheBodyWithOneWarning()
         {
             EgoMDMBody body = Create(new NoDevices(), true);
