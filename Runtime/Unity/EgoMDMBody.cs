@@ -11,16 +11,17 @@ namespace EgoMDM
 {
     /// <summary>
     /// A full-body humanoid from a headset and two controllers. Each frame: the device source's readings are
-    /// gathered (<see cref="DeviceGatherer"/>), moved from grip to wrist and fed to the core's
+    /// gathered, the controllers moved from grip to wrist and fed (<see cref="DeviceFeed"/>) to the core's
     /// <see cref="BodyTracker"/>, a slot of the batch of every avatar on the same model; in LateUpdate
     /// (<see cref="PoseDecodeScheduler"/>) the batch runs every due 60 Hz tick of all of them (signals, one Sentis
     /// encoder call and K denoiser calls for all) and leaves decode requests, one Burst job decodes and solves the
     /// IK of every avatar in the scene, and each avatar's <see cref="HumanoidDriver"/> writes the interpolated
     /// pose. Model, tracker, driver and buffers are made at OnEnable and released at OnDisable;
     /// frames allocate nothing.
-    /// <para>A wrong model (missing asset, names or sizes that do not fit egomdm.json), a non-humanoid Animator or
-    /// no device source logs one error and disables the component; a failing device source or a non-finite pose
-    /// logs one warning and holds the last pose.</para>
+    /// <para>A wrong model (missing asset, names or sizes that do not fit egomdm.json), a non-humanoid Animator, a
+    /// mannequin Mecanim refuses, or a network backend that fails while running logs one error and disables the
+    /// component; a failing device source, a non-finite pose or no tracked headset for
+    /// <see cref="NoHeadsetWarningSeconds"/> logs one warning and holds the last pose.</para>
     /// </summary>
     [AddComponentMenu("EgoMDM/EgoMDM Body")]
     [HelpURL(DocumentationUrl)]
@@ -29,6 +30,9 @@ namespace EgoMDM
     {
         /// <summary>The page that documents this component (Documentation~/unity-runtime.md).</summary>
         public const string DocumentationUrl = "https://github.com/egomdm/com.egomdm.body/blob/main/Documentation~/unity-runtime.md";
+
+        /// <summary>Seconds of running without a single pose (no tracked headset) before one warning says so.</summary>
+        public const double NoHeadsetWarningSeconds = 5.0;
 
         [SerializeField]
         [Tooltip("The humanoid avatar to drive; leave empty to build a mannequin of the user's size at enable.")]
@@ -67,8 +71,7 @@ namespace EgoMDM
         BodyTracker m_Tracker;
         HumanoidDriver m_Driver;
         Animator m_BuiltMannequin;
-        DeviceGatherer m_Gatherer;
-        GripToWrist m_GripToWrist;
+        DeviceFeed m_Feed;
         BodyShape m_UserShape;
         BodyPose m_Pose;
         readonly DeviceReading[] m_Readings = new DeviceReading[DevicePose.DeviceCount];
@@ -76,9 +79,11 @@ namespace EgoMDM
         readonly bool[] m_Fresh = new bool[DevicePose.DeviceCount];
         readonly StandingHeightCalibrator m_Calibrator = new StandingHeightCalibrator();
         bool m_Calibrating;
+        double m_CalibrationStart = double.NaN;
         double m_LastTime = double.NaN;
+        double m_FirstTime = double.NaN;
         bool m_Ready, m_Registered;
-        bool m_WarnedSource, m_WarnedPose;
+        bool m_WarnedSource, m_WarnedPose, m_WarnedNoHeadset;
 
         /// <summary>The humanoid to drive; null builds a mannequin at enable (<see cref="Mannequin.Build"/>). Takes
         /// effect at the next enable.</summary>
@@ -154,20 +159,33 @@ namespace EgoMDM
         /// Measures the user's height from the headset while they stand still and look ahead
         /// (<see cref="StandingHeightCalibrator"/>; the tracking space's origin must be on the floor); when it
         /// succeeds the height is applied as by <see cref="SetUserHeight"/> and <see cref="heightCalibrated"/> is
-        /// raised. Frames during a measurement may allocate the calibrator's refusal messages.
+        /// raised. A measurement that has not succeeded after <see cref="HeightCalibrationTimeoutSeconds"/> of headset
+        /// samples stops with one warning giving the calibrator's last reason (the height is unchanged). Frames during
+        /// a measurement may allocate the calibrator's refusal messages.
         /// </summary>
         public void StartHeightCalibration()
         {
             m_Calibrator.Clear();
             m_Calibrating = true;
+            m_CalibrationStart = double.NaN;
         }
+
+        /// <summary>Seconds of headset samples after which an unsuccessful height measurement gives up.</summary>
+        public const double HeightCalibrationTimeoutSeconds = 10.0;
 
         public void CancelHeightCalibration() => m_Calibrating = false;
 
         void CalibrationStep(in DevicePose hmd)
         {
             m_Calibrator.Add(hmd);
-            if (!m_Calibrator.TryCalibrate(out _, out float height, out _)) return;
+            if (double.IsNaN(m_CalibrationStart)) m_CalibrationStart = hmd.timestamp;
+            if (!m_Calibrator.TryCalibrate(out _, out float height, out string refusal))
+            {
+                if (hmd.timestamp - m_CalibrationStart < HeightCalibrationTimeoutSeconds) return;
+                m_Calibrating = false;
+                Debug.LogWarning($"EgoMDM Body '{name}': the height measurement gave up after {HeightCalibrationTimeoutSeconds:0} s ({refusal}); the height is unchanged.", this);
+                return;
+            }
             m_Calibrating = false;
             if (SetUserHeight(height)) heightCalibrated?.Invoke(this);
         }
@@ -206,7 +224,15 @@ namespace EgoMDM
             if (!m_Ready) return;
             Tick(time);
             // One avatar alone: its tracker runs through the shared model as a batch of one.
-            m_Tracker.Update(time);
+            try
+            {
+                m_Tracker.Update(time);
+            }
+            catch (Exception e)
+            {
+                FailModel(e);
+                return;
+            }
             PoseDecodeScheduler.RunOne(this);
         }
 
@@ -227,7 +253,15 @@ namespace EgoMDM
             Animator target = m_Animator;
             if (target == null)
             {
-                m_BuiltMannequin = Mannequin.Build(transform, m_UserShape);
+                try
+                {
+                    m_BuiltMannequin = Mannequin.Build(transform, m_UserShape);
+                }
+                catch (Exception e) when (e is ArgumentException || e is InvalidOperationException)
+                {
+                    error = $"no Animator is assigned and the mannequin could not be built ({e.Message}).";
+                    return false;
+                }
                 target = m_BuiltMannequin;
                 if (target == null) { error = "no Animator is assigned and no mannequin could be built."; return false; }
             }
@@ -243,11 +277,10 @@ namespace EgoMDM
                 error = "no device source: assign deviceSource, or install OpenXR so that the default XR source exists.";
                 return false;
             }
-            m_Gatherer = DeviceGatherer.Create();
-            m_GripToWrist = GripToWrist.For(m_Settings.controllerProfile);
+            m_Feed = DeviceFeed.Create(GripToWrist.For(m_Settings.controllerProfile));
             m_Pose = BodyPose.Rest(m_UserShape, Vec3.Zero);
-            m_LastTime = double.NaN;
-            m_WarnedSource = m_WarnedPose = false;
+            m_LastTime = m_FirstTime = double.NaN;
+            m_WarnedSource = m_WarnedPose = m_WarnedNoHeadset = false;
             m_Calibrating = false;
             m_Ready = true;
             return true;
@@ -281,17 +314,25 @@ namespace EgoMDM
                 m_WarnedSource = true;
                 for (int d = 0; d < readings.Length; d++) readings[d] = DeviceReading.Disconnected(time);
             }
-            m_Gatherer.Gather(readings, m_Samples, m_Fresh);
-            for (int d = 0; d < DevicePose.DeviceCount; d++)
-            {
-                if (!m_Fresh[d]) continue;
-                var device = (Device)d;
-                DevicePose sample = device == Device.Head ? m_Samples[d] : m_GripToWrist.Apply(device, m_Samples[d]);
-                m_Tracker.AddSample(device, sample);
-                if (device == Device.Head && m_Calibrating) CalibrationStep(sample);
-            }
+            m_Feed.Feed(readings, m_Samples, m_Fresh, m_Tracker);
+            if (m_Calibrating && m_Fresh[(int)Device.Head]) CalibrationStep(m_Samples[(int)Device.Head]);
             // The ticks themselves run in the scheduler's batch (LateUpdate) or in Evaluate.
             m_LastTime = time;
+            if (double.IsNaN(m_FirstTime)) m_FirstTime = time;
+            if (!m_WarnedNoHeadset && !m_Tracker.HasPose && time - m_FirstTime > NoHeadsetWarningSeconds)
+            {
+                m_WarnedNoHeadset = true;
+                Debug.LogWarning($"EgoMDM Body '{name}': no tracked headset after {NoHeadsetWarningSeconds:0} s; the body waits " +
+                                 "for one (is an OpenXR runtime active, and OpenXR ticked in XR Plug-in Management?).", this);
+            }
+        }
+
+        /// <summary>The batch's model failed while running (a lost GPU device, a worker that cannot run): it would fail
+        /// again every frame, so the avatar says so once and disables itself.</summary>
+        internal void FailModel(Exception e)
+        {
+            Debug.LogError($"EgoMDM Body '{name}': the model failed while running ({e.GetType().Name}: {e.Message}). The component disables itself.", this);
+            enabled = false;
         }
 
         /// <summary>The devices' time of this frame's readings (NaN before the first): the time the batch runs this
@@ -327,7 +368,9 @@ namespace EgoMDM
             }
             m_Pose = display;
             m_Driver.Apply(m_Pose, m_UserShape, m_TrackingSpace);
-            poseUpdated?.Invoke(this);
+            // One avatar's failing listener must not keep the other avatars of the frame from being written.
+            try { poseUpdated?.Invoke(this); }
+            catch (Exception e) { Debug.LogException(e, this); }
         }
 
         static bool IsFinite(in BodyPose pose)

@@ -35,6 +35,15 @@ namespace EgoMDM.Tests.Runtime
             };
         }
 
+        /// <summary>No XR device at all: every reading disconnected.</summary>
+        sealed class NoDevices : IDeviceSource
+        {
+            public void Read(Span<DeviceReading> readings)
+            {
+                for (int d = 0; d < readings.Length; d++) readings[d] = DeviceReading.Disconnected(0.0);
+            }
+        }
+
         GameObject m_Object;
 
         [TearDown]
@@ -44,7 +53,7 @@ namespace EgoMDM.Tests.Runtime
             m_Object = null;
         }
 
-        EgoMDMBody Create(WalkingSource source, bool withModel)
+        EgoMDMBody Create(IDeviceSource source, bool withModel)
         {
             m_Object = new GameObject("EgoMDMBodyTests");
             m_Object.SetActive(false);
@@ -96,18 +105,93 @@ namespace EgoMDM.Tests.Runtime
         }
 
         [Test]
+        public void ANewHeightReachesBothTheDecodedBodyAndTheAvatarsScale()
+        {
+            var source = new WalkingSource();
+            EgoMDMBody body = Create(source, true);
+            Run(body, source, 72, 0.0);
+            Animator[] animators = body.gameObject.GetComponentsInChildren<Animator>(true);
+            Assert.AreEqual(1, animators.Length, "the mannequin built at enable");
+            Animator mannequin = animators[0];
+            Assert.That(mannequin.transform.localScale.y, Is.EqualTo(1f).Within(1e-3f), "a mannequin of the user's size");
+
+            float h0 = BodyShape.Default.Height, h1 = 1.95f;
+            Assert.IsTrue(body.SetUserHeight(h1));
+            Assert.AreEqual(h1, body.userShape.Height, 1e-3f);
+            Run(body, source, 72, 1.0);
+            // The tracker decodes with the new body (Sample's forward kinematics keep its bone lengths exactly)...
+            BodyShape shape = body.userShape;
+            for (int j = 1; j < Skeleton.JointCount; j++)
+            {
+                float bone = (body.currentPose.Position(j) - body.currentPose.Position(Skeleton.Parent(j))).Length;
+                Assert.AreEqual(shape.BoneLength(j), bone, 1e-3f, "bone of " + HumanoidMap.BoneName(j));
+            }
+            // ...and the driver scales the mannequin (built at the old height) by the ratio of the height spans.
+            float expected = (h1 - BodyShape.HeightMargin) / (h0 - BodyShape.HeightMargin);
+            Assert.That(mannequin.transform.localScale.y, Is.EqualTo(expected).Within(0.02f * expected));
+        }
+
+        [Test]
+        public void AHeightMeasurementOfAWalkingUserGivesUpWithOneWarning()
+        {
+            var source = new WalkingSource();
+            EgoMDMBody body = Create(source, true);
+            float before = body.userShape.Height;
+            bool calibrated = false;
+            body.heightCalibrated += b => calibrated = true;
+            body.StartHeightCalibration();
+            LogAssert.Expect(LogType.Warning, new Regex("height measurement gave up after 10 s"));
+            Run(body, source, 72 * 12, 0.0);
+            Assert.IsFalse(body.isCalibratingHeight, "stopped");
+            Assert.IsFalse(calibrated);
+            Assert.AreEqual(before, body.userShape.Height, "the height is unchanged");
+        }
+
+        [Test]
+        public void NoHeadsetHoldsTheBodyWithOneWarning()
+        {
+            EgoMDMBody body = Create(new NoDevices(), true);
+            Assert.IsTrue(body.isReady);
+            Vec3 before = body.currentPose.Position((int)Joint.Head);
+            LogAssert.Expect(LogType.Warning, new Regex("no tracked headset after 5 s"));
+            for (int i = 0; i < 72 * 8; i++) body.Evaluate(10.0 + i / 72.0); // 8 s; one warning, not one per frame
+            LogAssert.NoUnexpectedReceived();
+            Assert.IsTrue(body.isReady, "still running, waiting for a headset");
+            Assert.AreEqual(before, body.currentPose.Position((int)Joint.Head), "the rest pose is held");
+        }
+
+        [Test]
+        public void AFailingPoseListenerIsLoggedAndTheBodyKeepsRunning()
+        {
+            var source = new WalkingSource();
+            EgoMDMBody body = Create(source, true);
+            int calls = 0;
+            body.poseUpdated += b => { calls++; throw new InvalidOperationException("listener failure"); };
+            LogAssert.ignoreFailingMessages = true; // one exception is logged per pose
+            try
+            {
+                Assert.DoesNotThrow(() => Run(body, source, 72, 0.0));
+            }
+            finally
+            {
+                LogAssert.ignoreFailingMessages = false;
+            }
+            Assert.Greater(calls, 30, "the listener is still called every pose");
+            Assert.IsTrue(body.isReady);
+        }
+
+        [Test]
         public void SteadyStateFramesAllocateNothing()
         {
             var source = new WalkingSource();
             EgoMDMBody body = Create(source, true);
             Assert.IsTrue(body.isReady);
             Run(body, source, 120, 0.0); // warm-up: first ticks, pools, job compilation
-            long before = GC.GetTotalMemory(false);
-            int collections = GC.CollectionCount(0);
-            Run(body, source, 240, 120 / 72.0);
-            long after = GC.GetTotalMemory(false);
-            Assert.AreEqual(collections, GC.CollectionCount(0), "no collection ran during the measured frames");
-            Assert.AreEqual(before, after, "bytes allocated over 240 frames after warm-up");
+            // The profiler's GC.Alloc marker on this thread (GetTotalMemory would also count the editor's other threads).
+            var allocations = new GcAllocations();
+            allocations.Measure(() => Run(body, source, 240, 120 / 72.0));
+            Assert.AreEqual(0, allocations.Count, "GC allocations over 240 frames after warm-up");
+            Assert.IsTrue(body.isReady, "still running");
         }
     }
 }

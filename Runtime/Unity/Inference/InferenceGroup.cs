@@ -96,7 +96,17 @@ namespace EgoMDM
                 EgoMDMBody body = m_Bodies[s];
                 m_Times[s] = body != null && body.isReady && !body.manualUpdate ? body.frameTime : double.NaN;
             }
-            m_Batch.Update(m_Times);
+            try
+            {
+                m_Batch.Update(m_Times);
+            }
+            catch (Exception e)
+            {
+                // Every avatar of the batch shares the failing model: each says so once and disables itself (which
+                // takes it out of the batch), rather than an exception every frame.
+                for (int s = 0; s < m_Bodies.Length; s++)
+                    if (m_Bodies[s] != null && !double.IsNaN(m_Times[s])) m_Bodies[s].FailModel(e);
+            }
         }
 
         public void Dispose() => m_Model.Dispose();
