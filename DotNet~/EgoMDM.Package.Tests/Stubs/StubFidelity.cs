@@ -78,6 +78,8 @@ namespace EgoMDM.Package.Tests
                 string fqn = Rename(UnityApiName.OfMember(m), stripPrefix);
                 string kind = UnityApiName.Kind(m);
                 if (m is Type && !db.TryGetKind(fqn, out _) && db.HasType(fqn)) continue; // documented by its members only
+                // A delegate's constructor and Invoke/BeginInvoke/EndInvoke come from the runtime, never from the docs.
+                if (!(m is Type) && m.DeclaringType != null && typeof(Delegate).IsAssignableFrom(m.DeclaringType)) continue;
                 if (!db.TryGetKind(fqn, out string found))
                     yield return "not in unity6-api.db: " + fqn + " (" + kind + ")";
                 else if (found != kind)

@@ -26,10 +26,16 @@ namespace EgoMDM
         /// <summary>Frames read so far (the recorder checks that the body reads through it).</summary>
         public long ReadCount { get; private set; }
 
+        readonly DeviceReading[] m_Last = new DeviceReading[DevicePose.DeviceCount];
+
+        /// <summary>The last frame's readings (head, left, right; disconnected before the first), for gizmos.</summary>
+        public ReadOnlySpan<DeviceReading> LastReadings => m_Last;
+
         public void Read(Span<DeviceReading> readings)
         {
             Inner.Read(readings);
             ReadCount++;
+            for (int d = 0; d < m_Last.Length && d < readings.Length; d++) m_Last[d] = readings[d];
             Listener?.Invoke(readings);
         }
     }

@@ -1,0 +1,10 @@
+namespace UnityEditor
+{
+    public sealed partial class AssetDatabase
+    {
+        public static void CreateAsset(UnityEngine.Object asset, string path) { }
+        public static string GenerateUniqueAssetPath(string path) => throw null;
+        public static void ImportAsset(string path) { }
+        public static bool DeleteAsset(string path) => throw null;
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEditor
+{
+    public partial class SceneView : EditorWindow
+    {
+        public static void RepaintAll() { }
+    }
+}

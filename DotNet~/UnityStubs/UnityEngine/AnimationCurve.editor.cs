@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public partial class AnimationCurve
+    {
+        public AnimationCurve(params Keyframe[] keys) { }
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public sealed partial class GUILayoutOption
+    {
+        GUILayoutOption() { }
+    }
+}

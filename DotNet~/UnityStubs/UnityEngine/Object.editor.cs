@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public partial class Object
+    {
+        public static T FindFirstObjectByType<T>() where T : Object => throw null;
+    }
+}
