@@ -7,6 +7,7 @@ using System.Runtime.CompilerServices;
 [assembly: InternalsVisibleTo("EgoMDM")]
 [assembly: InternalsVisibleTo("EgoMDM.Editor")]
 [assembly: InternalsVisibleTo("EgoMDM.Tests.Editor")]
+[assembly: InternalsVisibleTo("EgoMDM.Tests.Editor.Tools")]
 [assembly: InternalsVisibleTo("EgoMDM.Tests.Runtime")]
 [assembly: InternalsVisibleTo("EgoMDM.Tests")]
 [assembly: InternalsVisibleTo("EgoMDM.Runtime.Tests")]

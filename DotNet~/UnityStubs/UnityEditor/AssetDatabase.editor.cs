@@ -6,5 +6,7 @@ namespace UnityEditor
         public static string GenerateUniqueAssetPath(string path) => throw null;
         public static void ImportAsset(string path) { }
         public static bool DeleteAsset(string path) => throw null;
+        public static bool IsValidFolder(string path) => throw null;
+        public static string CreateFolder(string parentFolder, string newFolderName) => throw null;
     }
 }
