@@ -106,13 +106,12 @@ namespace EgoMDM.Editor
                     replay.PoseAt(f);
                 }
                 BodyPose[] poses = replay.Poses(range);
-                using (var cancel = new CancellationTokenSource())
+                // Cancelling throws from the report, so that even the last report (after the last frame line, before
+                // the file is committed) leaves the old file: BvhBake's AtomicFile is then dropped uncommitted.
+                BvhBake.WriteFile(path, replay.Shape, poses, (float)replay.FrameRate, CancellationToken.None, p =>
                 {
-                    BvhBake.WriteFile(path, replay.Shape, poses, (float)replay.FrameRate, cancel.Token, p =>
-                    {
-                        if (progress != null && !progress("writing", 0.8f + 0.2f * p)) cancel.Cancel();
-                    });
-                }
+                    if (progress != null && !progress("writing", 0.8f + 0.2f * p)) throw new OperationCanceledException();
+                });
                 error = null;
                 return true;
             }

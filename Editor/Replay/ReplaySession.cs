@@ -39,6 +39,8 @@ namespace EgoMDM.Editor
             out ReplaySession session, out string error)
         {
             session = null;
+            // One session at a time: the previous one puts its avatar back before this one saves the avatar's pose.
+            Active?.Dispose();
             if (body == null) { error = "choose an EgoMDM Body in the scene: its model, settings and avatar replay the session."; return false; }
             if (!SessionLoad.TryRead(path, out SessionReadResult read, out error)) return false;
             var s = new ReplaySession { Body = body, Read = read, Path = path, DamageWarning = SessionLoad.DamageWarning(read) };
@@ -64,7 +66,6 @@ namespace EgoMDM.Editor
                 s.Dispose();
                 return false;
             }
-            Active?.Dispose();
             Active = s;
             session = s;
             return true;

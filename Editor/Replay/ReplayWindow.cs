@@ -93,6 +93,7 @@ namespace EgoMDM.Editor
             Session?.Dispose();
             if (m_Session == null) { m_Message = "choose a session asset (.egosession)."; m_MessageType = MessageType.Info; return false; }
             if (!m_Session.isReadable) { m_Message = "not a readable session: " + m_Session.error; m_MessageType = MessageType.Error; return false; }
+            if (m_Body == null) m_Body = UnityEngine.Object.FindFirstObjectByType<EgoMDMBody>();
             string path = AssetDatabase.GetAssetPath(m_Session);
             string preset = m_ComparisonPreset > 0 ? IkPresets.Names[m_ComparisonPreset - 1] : null;
             if (!ReplaySession.TryOpen(path, m_Body, m_ComparisonBody, preset, out ReplaySession s, out string error))

@@ -56,7 +56,10 @@ namespace EgoMDM.Tests.Editor.Tools
             Assert.IsTrue(ReplayBaker.TryBakeBvh(s, new FrameRange(0, 20), path, null, out error), error);
             StringAssert.Contains("Frames: 20", File.ReadAllText(path));
             string before = File.ReadAllText(path);
-            Assert.IsFalse(ReplayBaker.TryBakeBvh(s, new FrameRange(0, 40), path, (what, p) => p < 0.5f, out error));
+            Assert.IsFalse(ReplayBaker.TryBakeBvh(s, new FrameRange(0, 40), path, (what, p) => p < 0.5f, out error), "cancelled while writing");
+            StringAssert.Contains("cancelled", error);
+            Assert.AreEqual(before, File.ReadAllText(path));
+            Assert.IsFalse(ReplayBaker.TryBakeBvh(s, new FrameRange(0, 200), path, (what, p) => p < 0.3f, out error), "cancelled while computing");
             StringAssert.Contains("cancelled", error);
             Assert.AreEqual(before, File.ReadAllText(path));
             Assert.AreEqual(1, Directory.GetFiles(m_Temp).Length, "no fragment left");

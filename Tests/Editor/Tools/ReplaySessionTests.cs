@@ -94,12 +94,12 @@ namespace EgoMDM.Tests.Editor.Tools
             s.Model.Complete();
             Vec3 before = s.Model.Replay.CurrentPose.Position(Skeleton.LimbMid(Limb.LeftLeg));
             EgoMDMBodySettings settings = m_Body.settings;
-            settings.ik = IkPresets.Get("Stiff legs");
+            settings.ik = IkPresets.Get("Seated");
             m_Body.settings = settings;
             EgoMDMBodyEditor.ApplyLive(m_Body);
             s.Model.Complete();
             Vec3 after = s.Model.Replay.CurrentPose.Position(Skeleton.LimbMid(Limb.LeftLeg));
-            Assert.AreNotEqual(before, after, "the knee follows the stiffer legs");
+            Assert.AreNotEqual(before, after, "the knee follows the seated preset (bent at least 60 degrees, feet planted)");
         }
     }
 }
