@@ -87,7 +87,8 @@ namespace EgoMDM.Editor
                 if (m.ShowGroundTruth) DrawJoints(m.GroundTruthJoints(frame), replay.ToWorld, GroundTruthColor);
                 if (m.ShowComparison && m.Comparison != null && m.Comparison.CurrentFrame >= 0)
                     DrawPose(m.Comparison.CurrentPose, replay.ToWorld, ComparisonColor, false);
-                for (int d = 0; d < DevicePose.DeviceCount; d++)
+                // Frames dropped by an edit or an IK change are not readable until computed again.
+                for (int d = 0; d < DevicePose.DeviceCount && frame < m.Replay.CachedFrames; d++)
                 {
                     Vec3 p = m.Replay.DevicePosition(frame, (Device)d, out bool tracked);
                     DrawDevice(replay.ToWorld(p), tracked, ((Device)d).ToString());

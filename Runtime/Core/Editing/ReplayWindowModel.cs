@@ -50,7 +50,11 @@ namespace EgoMDM.Core
         /// <summary>The frame the avatar shows (-1 before the first).</summary>
         public int ShownFrame => Replay.CurrentFrame;
         /// <summary>True while frames before the target are still being computed.</summary>
-        public bool IsCatchingUp => FrameCount > 0 && (ShownFrame != TargetFrame || (Comparison != null && Comparison.CurrentFrame != TargetFrame));
+        public bool IsCatchingUp => FrameCount > 0 && (Behind(Replay) || (Comparison != null && Behind(Comparison)));
+
+        // A replay is behind when it shows another frame, or shows the target from before an edit or an IK change
+        // dropped its computed frames (it still holds the old pose).
+        bool Behind(SessionReplay r) => TargetFrame >= 0 && (r.CurrentFrame != TargetFrame || r.CachedFrames <= TargetFrame);
         /// <summary>How far the computation towards the target frame is (0..1; 1 when shown).</summary>
         public float CatchUpProgress => !IsCatchingUp ? 1f : Math.Min(1f, Replay.CachedFrames / (float)(TargetFrame + 1));
 
@@ -88,7 +92,7 @@ namespace EgoMDM.Core
         void Pump(SessionReplay replay)
         {
             int target = TargetFrame;
-            if (target < 0 || replay.CurrentFrame == target) return;
+            if (!Behind(replay)) return;
             int reachable = replay.CachedFrames + Math.Max(1, FrameBudget) - 1;
             replay.Seek(Math.Min(target, reachable));
         }
@@ -141,7 +145,7 @@ namespace EgoMDM.Core
             if (clamped.Count <= 0) return;
             Replay.TrackingLoss.Add(controller, clamped);
             Comparison?.TrackingLoss.Add(controller, clamped);
-            _stamp++;
+            DropFrames();
         }
 
         /// <summary>Switches the controller off over the marked range (the whole session without one).</summary>
@@ -151,6 +155,15 @@ namespace EgoMDM.Core
         {
             Replay.TrackingLoss.Clear();
             Comparison?.TrackingLoss.Clear();
+            DropFrames();
+        }
+
+        // The replays drop their frames for an edit only at their next step; dropping them now lets Update see
+        // that the shown frame is stale and compute it again within the budget.
+        void DropFrames()
+        {
+            Replay.Invalidate();
+            Comparison?.Invalidate();
             _stamp++;
         }
 

@@ -96,6 +96,34 @@ namespace EgoMDM.Tests
         }
 
         [Test]
+        public void AfterAnIkChangeOrAnEditTheShownFrameIsComputedAgainWithinTheBudget()
+        {
+            Session s = ReplayTestData.Walk(2.0);
+            var model = new ReplayWindowModel(NewReplay(s), NewReplay(s)) { FrameBudget = 8 };
+            model.SetFrame(30);
+            while (model.IsCatchingUp) model.Update(0.0);
+            model.SimulateLoss(Device.LeftController, new FrameRange(5, 25));
+            Assert.IsTrue(model.IsCatchingUp, "the shown pose is from before the edit");
+            int updates = 0;
+            while (model.IsCatchingUp) { model.Update(0.0); Assert.Less(++updates, 100); }
+            Assert.AreEqual(4, updates, "31 frames again at 8 an update");
+            SessionReplay alone = NewReplay(s);
+            alone.TrackingLoss.Add(Device.LeftController, new FrameRange(5, 25));
+            alone.Seek(30);
+            AssertSamePose(alone.CurrentPose, model.Replay.CurrentPose, "avatar after the edit");
+            AssertSamePose(alone.CurrentPose, model.Comparison.CurrentPose, "comparison after the edit");
+
+            IkSettings seated = IkPresets.Get("Seated");
+            model.SetIk(seated);
+            Assert.IsTrue(model.IsCatchingUp, "the shown pose is from before the IK change");
+            while (model.IsCatchingUp) model.Update(0.0);
+            SessionReplay withIk = NewReplay(s, seated);
+            withIk.TrackingLoss.Add(Device.LeftController, new FrameRange(5, 25));
+            withIk.Seek(30);
+            AssertSamePose(withIk.CurrentPose, model.Replay.CurrentPose, "avatar after the IK change");
+        }
+
+        [Test]
         public void TheMarkedRangeIsOrderedAndClampedAndDefaultsToTheWholeSession()
         {
             var model = new ReplayWindowModel(NewReplay(ReplayTestData.Walk(1.0)));
