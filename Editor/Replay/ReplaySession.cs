@@ -23,6 +23,8 @@ namespace EgoMDM.Editor
         HumanoidDriver m_Driver;
 
         public EgoMDMBody Body { get; private set; }
+        /// <summary>The body whose model and settings the comparison runs, or null (a preset, or no comparison).</summary>
+        public EgoMDMBody ComparisonBody { get; private set; }
         public SessionReadResult Read { get; private set; }
         public string Path { get; private set; }
         public string DamageWarning { get; private set; }
@@ -50,6 +52,7 @@ namespace EgoMDM.Editor
                 SessionReplay comparison = null;
                 if (comparisonBody != null)
                 {
+                    s.ComparisonBody = comparisonBody;
                     if (!s.TryReplay(comparisonBody, comparisonBody.settings.ik, out comparison, out error)) { error = "the comparison: " + error; s.Dispose(); return false; }
                 }
                 else if (!string.IsNullOrEmpty(comparisonPreset))
@@ -125,12 +128,14 @@ namespace EgoMDM.Editor
             m_Driver.Apply(Model.Replay.CurrentPose, Model.Replay.Shape, Body.trackingSpace);
         }
 
-        /// <summary>The body's IK changed in the inspector: the replay takes it (the frames are computed again).</summary>
+        /// <summary>A body's IK changed in the inspector: the avatar's or the comparison's replay takes it (the frames
+        /// are computed again).</summary>
         public static void SettingsChanged(EgoMDMBody body)
         {
             ReplaySession s = Active;
-            if (s == null || s.Body != body || s.Model == null) return;
-            s.Model.SetIk(body.settings.ik);
+            if (s == null || s.Model == null || body == null) return;
+            if (s.Body == body) s.Model.SetIk(body.settings.ik);
+            if (s.ComparisonBody == body) s.Model.SetComparisonIk(body.settings.ik);
         }
 
         /// <summary>Where a point of the session's tracking space is in the scene (the body's tracking space).</summary>
