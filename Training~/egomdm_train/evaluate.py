@@ -11,6 +11,7 @@ The first row, ``ground-truth``, scores the ground truth against itself: the dat
 ``--by-style`` adds MPJPE and LPE per motion style, and the same with each clip's constant error (in the
 heading frame) removed: the share of the error a per-user constant correction could at most recover.
 ``--calls J`` scores the estimate after J of the K denoiser calls: what each DDIM step adds.
+``--filter MINCUTOFF,BETA[,DCUTOFF]`` decodes through the runtime's optional output filter (``smoothing.py``).
 """
 from __future__ import annotations
 
@@ -71,12 +72,13 @@ def clip_mask(n: int, masking: str, seed: int) -> np.ndarray:
     return np.stack([left, right], axis=-1).astype(np.float32)
 
 
-def decode_settings(foot_plant: float = S.FOOT_PLANT_DEFAULT_WEIGHT, leg_softness: float = S.LEG_SOFTNESS
-                    ) -> S.IkSettings:
-    """The runtime's IK settings with the foot plant weight and both legs' soft reach (``--foot-plant``,
-    ``--leg-softness``) set; everything else at its default."""
+def decode_settings(foot_plant: float = S.FOOT_PLANT_DEFAULT_WEIGHT, leg_softness: float = S.LEG_SOFTNESS,
+                    output_filter: Optional[S.OutputFilter] = None) -> S.IkSettings:
+    """The runtime's IK settings with the foot plant weight, both legs' soft reach and the output filter
+    (``--foot-plant``, ``--leg-softness``, ``--filter``) set; everything else at its default."""
     legs = S.LimbSettings(softness=leg_softness)
-    return S.IkSettings(limbs=S.IkSettings().limbs[:2] + (legs, legs), foot_plant_weight=foot_plant)
+    return S.IkSettings(limbs=S.IkSettings().limbs[:2] + (legs, legs), foot_plant_weight=foot_plant,
+                        output_filter=output_filter if output_filter is not None else S.OutputFilter())
 
 
 def _is_regression(model) -> bool:
@@ -244,6 +246,7 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
     softness = [ik.limbs[limb].sanitized(S.default_limb_settings(limb)).softness for limb in (B.LEFT_LEG, B.RIGHT_LEG)]
     report = {"split": split, "masking": masking, "clips": len(clips), "frames": frames, "seed": seed,
               "noise_refresh": noise_refresh, "foot_plant_weight": plant, "leg_softness": softness, "calls": calls,
+              "output_filter": _filter_label(ik.output_filter),
               "rows": rows, "table": markdown_table(rows, masking)}
     if by_style or by_height:
         report["style_rows"] = style_rows
@@ -252,6 +255,11 @@ def run(models: Sequence[tuple], data: Dict[str, np.ndarray], split: str, steps:
         report["joint_rows"] = joint_rows
         report["joint_table"] = joint_table(joint_rows)
     return report
+
+
+def _filter_label(f: S.OutputFilter) -> str:
+    s = f.sanitized()
+    return f"{s.min_cutoff:g},{s.beta:g},{s.derivative_cutoff:g}" if s.enabled else "off"
 
 
 def joint_table(rows: Sequence[dict]) -> str:
@@ -297,6 +305,9 @@ def main(argv=None) -> int:
                     help="foot plant weight (IkSettings.footPlantWeight; model.md decoding step 0): 0 = off")
     ap.add_argument("--leg-softness", type=float, default=S.LEG_SOFTNESS,
                     help="both legs' soft reach (LimbSettings.softness; model.md decoding step 4): 0 = the hard cap")
+    ap.add_argument("--filter", default="off",
+                    help="output filter (IkSettings.outputFilter; model.md decoding step 0b): off (default) or "
+                         "MINCUTOFF,BETA[,DCUTOFF] (Hz, Hz per unit/s, Hz)")
     ap.add_argument("--calls", type=int, default=None,
                     help="score the estimate after this many of the K denoiser calls (a diagnostic); default all")
     ap.add_argument("--json", default=None)
@@ -305,6 +316,10 @@ def main(argv=None) -> int:
         ap.error("--by-style and --by-height group the same table: choose one")
     if a.calls is not None and not 1 <= a.calls <= min(a.steps):
         ap.error(f"--calls must be in 1..{min(a.steps)} (the smallest --steps), got {a.calls}")
+    try:
+        output_filter = S.OutputFilter.parse(a.filter)
+    except ValueError as e:
+        ap.error(str(e))
     from .atomic import SameFileError, refuse_input_as_output
     if a.json:
         try:  # checked before the run, not after it
@@ -325,11 +340,11 @@ def main(argv=None) -> int:
             m.eval()
     report = run(models, data, a.split, a.steps, a.masking, a.max_clips, a.seed, diversity_samples=a.diversity,
                  log=lambda s: print(s, file=sys.stderr, flush=True), noise_refresh=a.noise_refresh,
-                 by_style=a.by_style, ik_settings=decode_settings(a.foot_plant, a.leg_softness), calls=a.calls,
+                 by_style=a.by_style, ik_settings=decode_settings(a.foot_plant, a.leg_softness, output_filter), calls=a.calls,
                  by_height=a.by_height, per_joint=a.per_joint)
     print(f"split {report['split']}, masking {report['masking']}, {report['clips']} clips, "
           f"{report['frames']} frames ({report['frames'] / 3600.0:.1f} min), foot plant {report['foot_plant_weight']}, "
-          f"leg softness {report['leg_softness'][0]}"
+          f"leg softness {report['leg_softness'][0]}, output filter {report['output_filter']}"
           + (f", scored after denoiser call {a.calls}" if a.calls else "") + "\n")
     print(report["table"])
     if a.by_style or a.by_height:

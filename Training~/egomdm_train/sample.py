@@ -12,6 +12,7 @@ from . import body as B
 from . import canonical as C
 from . import devices as D
 from . import rotations as R
+from .smoothing import OutputFilter, filter_samples
 
 # ---- layout (model.md "Sample layout"; one source: layout.py) -------------------------------------------
 from .layout import (CONTACT_JOINTS, CONTACTS, END_ROT, END_ROT_JOINTS, PELVIS_POS, REL_POS,  # noqa: E402,F401
@@ -73,10 +74,12 @@ def default_limb_settings(limb: int) -> LimbSettings:
 class IkSettings:
     """Settings of the four limbs in ``body.LIMBS`` order: left arm, right arm, left leg, right leg, the
     head anchor (C# ``IkSettings.headAnchorWeight``: 1 puts the head joint where the HMD says, 0 is off) and
-    the foot plant (C# ``IkSettings.footPlantWeight``, ``plant_feet``; used by ``decode_session`` only)."""
+    the foot plant (C# ``IkSettings.footPlantWeight``, ``plant_feet``) and the output filter (C#
+    ``IkSettings.outputFilter``, ``smoothing.filter_samples``), both used by ``decode_session`` only."""
     limbs: Tuple[LimbSettings, ...] = field(default_factory=lambda: tuple(default_limb_settings(i) for i in range(4)))
     head_anchor_weight: float = 1.0
     foot_plant_weight: float = 0.5
+    output_filter: "OutputFilter" = field(default_factory=lambda: OutputFilter())
 
     def sanitized_foot_plant_weight(self) -> float:
         """C# ``IkSettings.SanitizedFootPlantWeight``: non-finite means the default, else clamped to [0, 1]."""
@@ -283,7 +286,8 @@ def decode(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[s
 
 def decode_session(x, devices, masks, offsets, ik_settings: IkSettings = None) -> Dict[str, np.ndarray]:
     """What the runtime's ``BodyTracker`` does with one session's samples: the foot plant (``plant_feet``,
-    stateful over the frames, reset at frame 0), then ``decode``. Arguments as for ``decode``."""
+    stateful over the frames, reset at frame 0), the output filter when the settings enable it
+    (``smoothing.filter_samples``, also reset at frame 0), then ``decode``. Arguments as for ``decode``."""
     if ik_settings is None:
         ik_settings = IkSettings()
     return _decode_with_devices(x, devices, masks, offsets, ik_settings, plant=True)
@@ -297,6 +301,8 @@ def _decode_with_devices(x, devices, masks, offsets, ik_settings, plant: bool):
     w = ik_settings.sanitized_foot_plant_weight() if plant and ik_settings is not None else 0.0
     if w > 0.0:
         x = plant_feet(x, origin, yaw, w)
+    if plant and ik_settings is not None and ik_settings.output_filter.sanitized().enabled:
+        x = filter_samples(x, origin, yaw, ik_settings.output_filter)
     head = head_from_hmd(dpos[:, HMD], drot[:, HMD], offsets)
     return decode_in_frame(x, origin, yaw, dpos[:, 1:3], drot[:, 1:3], masks, offsets, ik_settings, head)
 

@@ -2,7 +2,7 @@ using System;
 
 namespace EgoMDM.Core
 {
-    /// <summary>IK tuning for the four limbs, the head anchor and the foot plant; <see cref="Default"/> is what the
+    /// <summary>IK tuning for the four limbs, the head anchor, the foot plant and the output filter; <see cref="Default"/> is what the
     /// trainer's decoder mirrors.</summary>
     [Serializable]
     public struct IkSettings
@@ -30,6 +30,12 @@ namespace EgoMDM.Core
 
         public const float DefaultFootPlantWeight = 0.5f;
 
+        /// <summary>The optional output filter on the decoded sample (<see cref="SampleFilter"/>, model.md decoding
+        /// step 0b): a One Euro filter that calms the network's frame-to-frame tremor at the cost of some lag; the
+        /// controllers are not filtered, so the hands keep meeting them. Off by default (the trade-off per
+        /// setting: the model card, "Output filter").</summary>
+        public OutputFilterSettings outputFilter;
+
         public static IkSettings Default => new IkSettings
         {
             leftArm = LimbSettings.Default,
@@ -38,12 +44,14 @@ namespace EgoMDM.Core
             rightLeg = LimbSettings.LegDefault,
             headAnchorWeight = DefaultHeadAnchorWeight,
             footPlantWeight = DefaultFootPlantWeight,
+            outputFilter = OutputFilterSettings.Default,
         };
 
         /// <summary>True for the all-zero value (<c>default(IkSettings)</c>, a fresh serialised field): it means
         /// <see cref="Default"/>, as for <see cref="LimbSettings.IsUnset"/>.</summary>
         public readonly bool IsUnset => leftArm.IsUnset && rightArm.IsUnset && leftLeg.IsUnset && rightLeg.IsUnset &&
-                                        headAnchorWeight == 0f && footPlantWeight == 0f;
+                                        headAnchorWeight == 0f && footPlantWeight == 0f &&
+                                        outputFilter.IsUnset;
 
         /// <summary>The head anchor weight the decoder uses: the default for an unset value or a non-finite weight,
         /// else clamped to [0, 1].</summary>
@@ -54,6 +62,11 @@ namespace EgoMDM.Core
         /// else clamped to [0, 1].</summary>
         public readonly float SanitizedFootPlantWeight =>
             IsUnset || !float.IsFinite(footPlantWeight) ? DefaultFootPlantWeight : Math.Clamp(footPlantWeight, 0f, 1f);
+
+        /// <summary>The output filter the tracker uses: the default for an unset value, else
+        /// <see cref="OutputFilterSettings.Sanitized"/>.</summary>
+        public readonly OutputFilterSettings SanitizedOutputFilter =>
+            IsUnset ? OutputFilterSettings.Default : outputFilter.Sanitized();
 
         /// <summary>The limb's settings as stored; an unset one (<see cref="LimbSettings.IsUnset"/>) is that limb's
         /// defaults (<see cref="LimbSettings.DefaultFor"/>), so arms and legs each keep theirs.</summary>

@@ -69,6 +69,7 @@ namespace EgoMDM.Core
         BodyTrackerSettings _settings;
         SignalBuilder _signals;
         FootPlanter _planter;
+        readonly OneEuroState[] _filterState = new OneEuroState[SampleLayout.Size];
         TickClock _clock;
         bool _clockStarted, _originFixed;
         bool _headLost;
@@ -432,6 +433,7 @@ namespace EgoMDM.Core
             double t = _tick.time;
             Array.Copy(_sample, _planted, SampleLayout.Size);
             _planter.Apply(_planted, _tick.frame, _settings.ik.SanitizedFootPlantWeight);
+            SampleFilter.Apply(_planted, _tick.frame, _filterState, _settings.ik.SanitizedOutputFilter, SampleFilter.TickSeconds);
             if (_deferDecode)
             {
                 ref PendingTick slot = ref AppendPending(t);
@@ -474,11 +476,12 @@ namespace EgoMDM.Core
 
         TickInProgress _tick;
 
-        /// <summary>What depends on the previous tick's signals: velocities and the planted feet.</summary>
+        /// <summary>What depends on the previous tick's signals: velocities, the planted feet and the output filter.</summary>
         void ResetContinuity()
         {
             _signals.Reset();
             _planter.Reset();
+            SampleFilter.Reset(_filterState);
         }
 
         /// <summary>A tick without a head repeats the newest pose: in deferred mode the newest pending request
