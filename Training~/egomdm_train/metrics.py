@@ -118,7 +118,9 @@ def diversity(samples) -> float:
 class MetricAccumulator:
     """Sums metric terms over clips; ``add`` one clip at a time (derivatives never cross clip borders)."""
 
-    def __init__(self):
+    def __init__(self, with_ground_truth: bool = True):
+        # The ground truth scored against itself over the frames this one accepts (C# GroundTruthResult).
+        self._gt = MetricAccumulator(with_ground_truth=False) if with_ground_truth else None
         self._sum: Dict[str, float] = {}
         self._cnt: Dict[str, int] = {}
         self._div = []
@@ -141,6 +143,8 @@ class MetricAccumulator:
             for s, e in zip(edges[0::2], edges[1::2]):
                 self.add(pred[s:e], gt[s:e], None if masks is None else np.asarray(masks)[s:e])
             return
+        if self._gt is not None:
+            self._gt.add(gt, gt, masks)
         err = np.linalg.norm(pred - gt, axis=-1)  # [n, 22] m, once for every group and the per-joint PE
         for k, joints in GROUPS.items():
             d = err[:, list(joints)]
@@ -173,6 +177,12 @@ class MetricAccumulator:
             out["Ground"] = 0.5 * (out["Penetration"] + out["Floating"])
         out["Diversity"] = float(np.mean(self._div)) if self._div else float("nan")
         return {k: out[k] for k in ORDER if k in out}
+
+
+    def ground_truth_result(self) -> Dict[str, float]:
+        """The ground truth's own metrics over the frames ``result`` covers: its Jitter, Skate and Ground are the
+        motion's own (position and velocity errors 0 by construction), to read a prediction's against."""
+        return self._gt.result() if self._gt is not None else {}
 
 
 def compute(pred, gt, masks=None) -> Dict[str, float]:

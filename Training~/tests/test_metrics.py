@@ -133,3 +133,25 @@ def test_per_joint_pe_and_jitter_match_closed_forms_and_average_to_the_totals():
     res = acc.result()
     assert per["PE"].mean() == pytest.approx(res["MPJPE"]) and per["Jitter"].mean() == pytest.approx(res["Jitter"])
     assert np.all(np.isnan(M.MetricAccumulator().per_joint()["PE"]))
+
+
+def test_ground_truth_jitter_of_a_cubic_is_six_times_its_coefficient():
+    from egomdm_train import metrics as MM
+    c = 50.0
+    t = np.arange(12) / 60.0
+    d = np.array([1.0, 2.0, 2.0]) / 3.0
+    gt = np.zeros((12, 22, 3)) + np.array([0.0, 1.0, 0.0]) + (c * t ** 3)[:, None, None] * d
+    pred = gt + 0.01 * np.random.default_rng(0).normal(size=gt.shape)
+    acc = MM.MetricAccumulator()
+    acc.add(pred, gt)
+    g = acc.ground_truth_result()
+    assert abs(g["Jitter"] - 6 * c / 100) < 1e-6
+    assert g["MPJPE"] == 0 and acc.result()["Jitter"] > 10 * g["Jitter"]
+
+
+def test_golden_metrics_file_is_reproducible(tmp_path):
+    from egomdm_train import golden_metrics as GM
+    from egomdm_train.golden_format import assert_matches_committed
+    GM.write(str(tmp_path))
+    fresh = assert_matches_committed(GM.NAME, str(tmp_path), rtol=1e-9, exact=("sequences", "nan_frame", "masks"))
+    assert fresh["gt_Jitter"][0] > 0 and fresh["gt_Skate"][0] > 0 and fresh["pred_Jitter"][0] > fresh["gt_Jitter"][0]

@@ -23,6 +23,10 @@ namespace EgoMDM.Core
     /// t counts frames within the current sequence: derivatives never cross <see cref="BeginSequence"/>.
     /// A frame with a non-finite position or fewer than 22 joints is skipped and also restarts the derivative
     /// chain (counted in <see cref="MetricResults.skippedFrames"/>).
+    /// <para>Beside the prediction's figures it keeps the ground truth's own (<see cref="GroundTruthResult"/>: the
+    /// same formulas with the ground truth as the prediction, over the same frames), so a Jitter, Skate or Ground
+    /// can be read against the motion's own: mocap interpolated to 60 fps has a Jitter of its own, and no
+    /// prediction is expected to be smoother than the motion it follows.</para>
     /// </summary>
     public sealed class MetricAccumulator
     {
@@ -39,15 +43,30 @@ namespace EgoMDM.Core
         int _history; // consecutive valid frames seen in this sequence (capped at 3)
         int _newest;  // ring slot of the newest predicted frame
 
+        // The ground truth scored against itself, fed the frames this one accepts (null inside that one).
+        readonly MetricAccumulator _groundTruth;
+
+        public MetricAccumulator() : this(true) { }
+
+        MetricAccumulator(bool withGroundTruth)
+        {
+            if (withGroundTruth) _groundTruth = new MetricAccumulator(false);
+        }
+
         double _pe, _upe, _lpe, _hpe, _rpe, _vel, _jit, _skate, _pen, _flo, _maskedHand;
         long _frames, _velTerms, _jitTerms, _skateTerms, _maskedTerms, _skipped;
 
         /// <summary>Starts a new sequence: the next frame has no predecessor. Totals are kept.</summary>
-        public void BeginSequence() => _history = 0;
+        public void BeginSequence()
+        {
+            _history = 0;
+            _groundTruth?.BeginSequence();
+        }
 
         /// <summary>Forgets everything.</summary>
         public void Clear()
         {
+            _groundTruth?.Clear();
             _history = 0;
             _pe = _upe = _lpe = _hpe = _rpe = _vel = _jit = _skate = _pen = _flo = _maskedHand = 0;
             _frames = _velTerms = _jitTerms = _skateTerms = _maskedTerms = _skipped = 0;
@@ -63,8 +82,10 @@ namespace EgoMDM.Core
             {
                 _skipped++;
                 _history = 0;
+                _groundTruth?.BeginSequence();
                 return;
             }
+            _groundTruth?.Add(gt, gt, leftTracked, rightTracked);
 
             double pe = 0, upe = 0, lpe = 0, minY = double.PositiveInfinity;
             for (int j = 0; j < Joints; j++)
@@ -157,6 +178,10 @@ namespace EgoMDM.Core
             if (_maskedTerms > 0) r.hpeMasked = _maskedHand / _maskedTerms;
             return r;
         }
+
+        /// <summary>The ground truth's own metrics over the same frames as <see cref="Result"/>: its Jitter, Skate
+        /// and Ground are the motion's own (its position and velocity errors are 0 by construction).</summary>
+        public MetricResults GroundTruthResult() => _groundTruth != null ? _groundTruth.Result() : default;
 
         double P(int slot, int offset) => _pred[slot * Joints * 3 + offset];
 
