@@ -15,8 +15,14 @@ namespace EgoMDM.Cli
         {
             public string Name;
             public MetricResults Metrics;
+            /// <summary>The ground truth's own figures over the same frames (<see cref="MetricAccumulator.GroundTruthResult"/>);
+            /// frames 0 when not measured.</summary>
+            public MetricResults GroundTruth;
             public TrackerCounters Counters;
         }
+
+        /// <summary>The name of the table row that shows the ground truth's own Jitter, Skate and Ground.</summary>
+        public const string GroundTruthRowName = "ground truth";
 
         static string F(double v) => v.ToString("0.00", CultureInfo.InvariantCulture);
         static string F1(double v) => v.ToString("0.0", CultureInfo.InvariantCulture);
@@ -29,6 +35,7 @@ namespace EgoMDM.Cli
         {
             var all = new List<Row>(rows);
             if (overall != null && rows.Count > 1) all.Add(overall);
+            Row reference = overall ?? (rows.Count > 0 ? rows[rows.Count - 1] : null);
             var table = new Table().Border(TableBorder.Rounded);
             table.Title = new TableTitle(caption);
             string units = "cm; MPJVE cm/s; Jitter 10^2 m/s^3; no alignment; 60 fps";
@@ -37,7 +44,8 @@ namespace EgoMDM.Cli
                 table.AddColumn("session");
                 foreach (string h in Headers) table.AddColumn(new TableColumn(h).RightAligned());
                 for (int i = 0; i < all.Count; i++) table.AddRow(Cells(all[i], i == rows.Count));
-                table.Caption = new TableTitle(units);
+                if (reference != null && reference.GroundTruth.frames > 0) table.AddRow(GroundTruthCells(reference.GroundTruth));
+                table.Caption = new TableTitle(units + GroundTruthNote);
                 return table;
             }
             table.AddColumn("metric");
@@ -48,18 +56,31 @@ namespace EgoMDM.Cli
                 table.AddColumn(new TableColumn(isAll ? "[bold]all[/]" : "#" + (i + 1)).RightAligned());
                 if (!isAll) legend.Append(i == 0 ? "" : ", ").Append('#').Append(i + 1).Append(' ').Append(all[i].Name);
             }
+            bool withTruth = reference != null && reference.GroundTruth.frames > 0;
+            if (withTruth) table.AddColumn(new TableColumn("[italic]truth[/]").RightAligned());
             var cells = new string[all.Count][];
             for (int i = 0; i < all.Count; i++) cells[i] = Cells(all[i], false);
+            string[] truth = withTruth ? GroundTruthCells(reference.GroundTruth) : null;
             for (int m = 0; m < Headers.Length; m++)
             {
-                var row = new string[all.Count + 1];
+                var row = new string[all.Count + 1 + (withTruth ? 1 : 0)];
                 row[0] = Headers[m];
                 for (int i = 0; i < all.Count; i++) row[i + 1] = cells[i][m + 1];
+                if (withTruth) row[all.Count + 1] = truth[m + 1];
                 table.AddRow(row);
             }
-            table.Caption = new TableTitle(Markup.Escape(legend.ToString()) + "\n" + units);
+            table.Caption = new TableTitle(Markup.Escape(legend.ToString()) + "\n" + units + (withTruth ? GroundTruthNote : ""));
             return table;
         }
+
+        const string GroundTruthNote = "; ground truth: the motion's own Jitter, Skate and Ground over the same frames";
+
+        /// <summary>The ground truth row: only the metrics a motion has on its own (its errors are 0 by definition).</summary>
+        static string[] GroundTruthCells(MetricResults g) => new[]
+        {
+            "[italic]" + GroundTruthRowName + "[/]", g.frames.ToString(CultureInfo.InvariantCulture),
+            "-", "-", "-", "-", "-", "-", F1(g.jitter), F(g.skate), F(g.ground), "-",
+        };
 
         static string[] Cells(Row r, bool bold)
         {
@@ -76,7 +97,8 @@ namespace EgoMDM.Cli
         }
 
         public static string Json(IReadOnlyList<Row> rows, Row overall, string model, int steps, string masking, ulong seed,
-            float footPlant, float legSoftness, IReadOnlyList<(string file, string reason)> failed = null)
+            float footPlant, float legSoftness, IReadOnlyList<(string file, string reason)> failed = null,
+            string filter = "off", double filterLagFrames = double.NaN)
         {
             using var stream = new MemoryStream();
             using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true }))
@@ -88,6 +110,11 @@ namespace EgoMDM.Cli
                 w.WriteNumber("seed", seed);
                 w.WriteNumber("foot_plant", footPlant);
                 w.WriteNumber("leg_softness", legSoftness);
+                w.WriteString("filter", filter);
+                // The latency the output filter adds: the shift (frames at 60 Hz) that best aligns the filtered
+                // joints with the unfiltered reconstruction of the same sessions (TrajectoryLag); null when off.
+                if (double.IsNaN(filterLagFrames)) w.WriteNull("filter_lag_frames");
+                else w.WriteNumber("filter_lag_frames", filterLagFrames);
                 w.WritePropertyName("sessions");
                 w.WriteStartArray();
                 foreach (Row r in rows) WriteRow(w, r);
@@ -130,6 +157,19 @@ namespace EgoMDM.Cli
             if (m.maskedHandTerms > 0) w.WriteNumber("hpe_masked_cm", m.hpeMasked);
             else w.WriteNull("hpe_masked_cm");
             w.WriteNumber("skipped_frames", m.skippedFrames);
+            if (r.GroundTruth.frames > 0)
+            {
+                MetricResults g = r.GroundTruth;
+                w.WriteStartObject("ground_truth");
+                w.WriteNumber("frames", g.frames);
+                w.WriteNumber("jitter_1e2_m_s3", g.jitter);
+                w.WriteNumber("skate_cm", g.skate);
+                w.WriteNumber("ground_cm", g.ground);
+                w.WriteNumber("penetration_cm", g.penetration);
+                w.WriteNumber("floating_cm", g.floating);
+                w.WriteEndObject();
+            }
+            else w.WriteNull("ground_truth");
             TrackerCounters c = r.Counters;
             w.WriteStartObject("tracker");
             w.WriteNumber("ticks", c.ticks);

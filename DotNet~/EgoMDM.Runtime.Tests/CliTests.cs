@@ -183,6 +183,32 @@ namespace EgoMDM.Runtime.Tests
         }
 
         [Test]
+        public void EvalFilterOptionSmoothsReportsItsLagAndTheGroundTruthsOwnFigures()
+        {
+            string walk = Path.Combine(_dir, "walk.egosession");
+            Assert.AreEqual(ExitCode.Ok, Run(out string off, out string e1, "eval", walk, "--model", _model.Path, "--steps", "1", "--json"), e1);
+            Assert.AreEqual(ExitCode.Ok, Run(out string on, out string e2, "eval", walk, "--model", _model.Path, "--steps", "1", "--json",
+                "--filter", "1,0.5"), e2);
+            using var a = System.Text.Json.JsonDocument.Parse(off);
+            using var b = System.Text.Json.JsonDocument.Parse(on);
+            Assert.AreEqual("off", a.RootElement.GetProperty("filter").GetString());
+            Assert.AreEqual(System.Text.Json.JsonValueKind.Null, a.RootElement.GetProperty("filter_lag_frames").ValueKind);
+            Assert.AreEqual("1,0.5,1", b.RootElement.GetProperty("filter").GetString());
+            Assert.Greater(b.RootElement.GetProperty("filter_lag_frames").GetDouble(), 0.0);
+            var ja = a.RootElement.GetProperty("overall");
+            var jb = b.RootElement.GetProperty("overall");
+            Assert.Less(jb.GetProperty("jitter_1e2_m_s3").GetDouble(), ja.GetProperty("jitter_1e2_m_s3").GetDouble());
+            // The ground truth's own figures do not depend on the reconstruction.
+            double ta = ja.GetProperty("ground_truth").GetProperty("jitter_1e2_m_s3").GetDouble();
+            Assert.Greater(ta, 0.0);
+            Assert.AreEqual(ta, jb.GetProperty("ground_truth").GetProperty("jitter_1e2_m_s3").GetDouble());
+            Assert.AreEqual(ExitCode.Ok, Run(out string table, out string e3, "eval", walk, "--model", _model.Path, "--steps", "1"), e3);
+            StringAssert.Contains("ground truth", table);
+            foreach (string bad in new[] { "1", "0,1", "1,-2", "x,1", "1,1,0" })
+                AssertOutOfRangeIsRefused("filter", bad);
+        }
+
+        [Test]
         public void EvalSkipsSessionsWithoutTruthAndTable()
         {
             int rc = Run(out string o, out string e, "eval", Path.Combine(_dir, "walk.egosession"), Path.Combine(_dir, "nobody.egosession"),

@@ -85,7 +85,7 @@ namespace EgoMDM.Cli
                     string truth = Path.Combine(outDir, name + ".truth.bvh");
                     Outputs.WriteGroundTruthBvh(truth, read.Session);
                     written.Add(truth);
-                    rows.Add(new MetricsReport.Row { Name = name, Metrics = perSession.Result(), Counters = rec.Counters });
+                    rows.Add(new MetricsReport.Row { Name = name, Metrics = perSession.Result(), GroundTruth = perSession.GroundTruthResult(), Counters = rec.Counters });
                     totals = MetricsReport.Sum(totals, rec.Counters);
                 }
                 string png = Path.Combine(outDir, name + ".png");
@@ -96,11 +96,11 @@ namespace EgoMDM.Cli
             }
             if (rows.Count > 0)
             {
-                var all = new MetricsReport.Row { Name = "all", Metrics = overall.Result(), Counters = totals };
+                var all = new MetricsReport.Row { Name = "all", Metrics = overall.Result(), GroundTruth = overall.GroundTruthResult(), Counters = totals };
                 IAnsiConsole console = Terminal.Out();
                 console.Write(MetricsReport.Table(rows, all, $"EgoMDM demo, K = {k}, masking {ControllerMasking.Name(masking)}", console.Profile.Width));
                 string json = Path.Combine(outDir, "metrics.json");
-                Outputs.WriteText(json, MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness, failures.Items));
+                Outputs.WriteText(json, MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness, failures.Items, opt.FilterLabel));
                 written.Add(json);
             }
             Console.Out.WriteLine("wrote:");

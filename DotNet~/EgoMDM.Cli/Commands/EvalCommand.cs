@@ -29,6 +29,17 @@ namespace EgoMDM.Cli
             List<string> files = SessionFiles.Expand(cl.Positionals);
             using OnnxMotionModel model = ModelLoader.Load(opt.Model);
             BodyTracker tracker = opt.CreateTracker(model);
+            // With the output filter on, each session is also reconstructed without it (same seed: what --filter off
+            // gives) to measure the latency the filter adds.
+            BodyTracker unfiltered = null;
+            TrajectoryLag lag = null;
+            if (opt.Filter.enabled)
+            {
+                BodyTrackerSettings plain = opt.CreateSettings(model);
+                plain.ik.outputFilter.enabled = false;
+                unfiltered = new BodyTracker(model, model, model.Info, plain);
+                lag = new TrajectoryLag();
+            }
 
             var rows = new List<MetricsReport.Row>();
             var overall = new MetricAccumulator();
@@ -55,7 +66,15 @@ namespace EgoMDM.Cli
                 Reconstruction rec;
                 try { rec = SessionReconstructor.Run(SessionFiles.NameOf(file), read.Session, tracker, masking, seed, perSession, overall); }
                 catch (CliError e) when (e.Code == ExitCode.Input) { failures.Add(file, e); return; }
-                rows.Add(new MetricsReport.Row { Name = rec.Name, Metrics = perSession.Result(), Counters = rec.Counters });
+                rows.Add(new MetricsReport.Row
+                {
+                    Name = rec.Name, Metrics = perSession.Result(), GroundTruth = perSession.GroundTruthResult(), Counters = rec.Counters,
+                });
+                if (unfiltered != null)
+                {
+                    Reconstruction plain = SessionReconstructor.Run(rec.Name, read.Session, unfiltered, masking, seed);
+                    lag.Add(rec.Joints, plain.Joints, Math.Min(rec.Frames, plain.Frames), Skeleton.JointCount);
+                }
                 totals = MetricsReport.Sum(totals, rec.Counters);
             }
 
@@ -87,14 +106,16 @@ namespace EgoMDM.Cli
                 if (failures.Count > 0) return failures.Report(Console.Error, "eval", files.Count);
                 throw CliError.Input("eval: none of the sessions has ground truth (BODY frames); nothing to evaluate.");
             }
-            var all = new MetricsReport.Row { Name = "all", Metrics = overall.Result(), Counters = totals };
+            var all = new MetricsReport.Row { Name = "all", Metrics = overall.Result(), GroundTruth = overall.GroundTruthResult(), Counters = totals };
+            double lagFrames = lag != null ? lag.BestLagFrames() : double.NaN;
             int k = opt.EffectiveSteps(model);
             if (json)
-                Console.Out.WriteLine(MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness, failures.Items));
+                Console.Out.WriteLine(MetricsReport.Json(rows, all, model.Folder, k, ControllerMasking.Name(masking), opt.Seed, opt.FootPlant, opt.LegSoftness, failures.Items, opt.FilterLabel, lagFrames));
             else
             {
                 IAnsiConsole console = Terminal.Out();
-                console.Write(MetricsReport.Table(rows, all, $"EgoMDM, K = {k}, masking {ControllerMasking.Name(masking)}, {rows.Count} session(s)", console.Profile.Width));
+                string filter = opt.Filter.enabled ? $", filter {opt.FilterLabel} (adds {lagFrames:0.0} frames of lag)" : "";
+                console.Write(MetricsReport.Table(rows, all, $"EgoMDM, K = {k}, masking {ControllerMasking.Name(masking)}, {rows.Count} session(s){Markup.Escape(filter)}", console.Profile.Width));
                 if (skipped > 0) Console.Out.WriteLine($"{skipped} session(s) without ground truth skipped.");
             }
             return failures.Report(Console.Error, "eval", files.Count);
