@@ -10,6 +10,8 @@ import os
 from dataclasses import dataclass, field
 from typing import Any, Dict, List
 
+from .grip_jitter import GripJitterConfig
+
 
 @dataclass
 class ModelConfig:
@@ -40,6 +42,13 @@ class LossConfig:
     geometry: float = 0.0            # decoded torso and IK-target points in metres (geometry.py); 0 = off
     geometry_legs: float = 1.0       # weight of the knees' and ankles' targets among those points (1 = as the rest)
     jerk: float = 0.0                # third differences of the prediction vs ground truth (loss.py); 0 = off
+
+
+@dataclass
+class DevicesConfig:
+    # Each training clip's controllers at a grip displaced and turned per clip and hand (grip_jitter.py); off by
+    # default, which leaves the cache's arrays untouched.
+    grip_jitter: GripJitterConfig = field(default_factory=GripJitterConfig)
 
 
 @dataclass
@@ -76,6 +85,7 @@ class TrainConfig:
     eval_steps: int = 5
     model: ModelConfig = field(default_factory=ModelConfig)
     loss: LossConfig = field(default_factory=LossConfig)
+    devices: DevicesConfig = field(default_factory=DevicesConfig)
 
 
 def _merge(obj: Any, values: Dict[str, Any], where: str) -> Any:
@@ -100,6 +110,7 @@ def load_config(path: str | None = None, overrides: Dict[str, Any] | None = None
             _merge(cfg, json.load(f), path)
     if overrides:
         _merge(cfg, overrides, "overrides")
+    cfg.devices.grip_jitter.validate()
     if cfg.model.mode not in ("diffusion", "regression"):
         raise ValueError(f"model.mode must be 'diffusion' or 'regression', got '{cfg.model.mode}'")
     return cfg

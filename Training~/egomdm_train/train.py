@@ -48,6 +48,7 @@ class MotionData:
     clip_split: np.ndarray  # [M]
     clip_style: Optional[np.ndarray] = None  # [M] str (caches from dataset.py have it)
     clip_body: Optional[np.ndarray] = None   # [M, 22, 3] offsets (the geometry loss; default body if absent)
+    devices: Optional[np.ndarray] = None     # [N, 3, 7] device poses, loaded only for the grip jitter
 
     def bodies(self, clips: np.ndarray) -> np.ndarray:
         """[len(clips), 22, 3] body offsets of the given clips."""
@@ -63,14 +64,16 @@ class MotionData:
         return np.concatenate(idx) if idx else np.zeros(0, dtype=np.int64)
 
 
-def load_cache(path: str) -> MotionData:
+def load_cache(path: str, devices: bool = False) -> MotionData:
+    """The cache's training arrays; ``devices`` also loads the device poses (the grip jitter needs them)."""
     with np.load(path, allow_pickle=False) as z:
         data = MotionData(cond=np.ascontiguousarray(z["cond"], dtype=np.float32),
                           x=np.ascontiguousarray(z["x"], dtype=np.float32),
                           clip_start=z["clip_start"].astype(np.int64), clip_len=z["clip_len"].astype(np.int64),
                           clip_split=z["clip_split"].astype(np.int64),
                           clip_style=z["clip_style"].astype(str) if "clip_style" in z.files else None,
-                          clip_body=z["clip_body"].astype(np.float32) if "clip_body" in z.files else None)
+                          clip_body=z["clip_body"].astype(np.float32) if "clip_body" in z.files else None,
+                          devices=z["devices"] if devices and "devices" in z.files else None)
     if data.cond.shape[1] != COND_DIM or data.x.shape[1] != X_DIM:
         raise ValueError(f"{path}: cond/x widths {data.cond.shape[1]}/{data.x.shape[1]}, expected {COND_DIM}/{X_DIM}")
     return data
@@ -368,6 +371,21 @@ class TrainingRun:
                 "format": "egomdm-train-checkpoint", "version": 1}
 
 
+def apply_grip_jitter(cfg: TrainConfig, data: MotionData) -> int:
+    """``devices.grip_jitter`` on the training clips (grip_jitter.py), in place, before the normalisation
+    statistics; held-out and validation clips keep the nominal grip. Off: nothing is touched (returns 0)."""
+    g = cfg.devices.grip_jitter
+    g.validate()
+    if not g.enabled:
+        return 0
+    if data.devices is None:
+        raise ValueError("devices.grip_jitter needs the cache's device poses (load_cache(..., devices=True)); "
+                         "synthetic data has none")
+    from . import grip_jitter
+    return grip_jitter.apply(data.cond, data.x, data.devices, data.clip_start, data.clip_len,
+                             data.clips(SPLIT_TRAIN), g, cfg.seed)
+
+
 def start_run(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optional[float], resume: bool,
               device: str, max_steps: Optional[int], quiet: bool) -> TrainingRun:
     """Seeds, builds the model and optimiser (or restores them from ``last.pt``), writes config.json."""
@@ -376,6 +394,10 @@ def start_run(cfg: TrainConfig, data: MotionData, run_dir: str, minutes: Optiona
     moved = set_aside_styles(data, cfg.val_styles)
     if moved and not quiet:
         print(f"style-val: {moved} clips of {', '.join(cfg.val_styles)} set aside from training", flush=True)
+    jittered = apply_grip_jitter(cfg, data)
+    if jittered and not quiet:
+        g = cfg.devices.grip_jitter
+        print(f"grip jitter: {jittered} training clips, +-{g.position_cm} cm, up to {g.rotation_deg} degrees", flush=True)
     os.makedirs(run_dir, exist_ok=True)
     run = TrainingRun(cfg, data, run_dir, dev, minutes, max_steps)
     ck = load_checkpoint(run.last_path) if resume and os.path.isfile(run.last_path) else None
@@ -596,7 +618,7 @@ def main(argv: Optional[List[str]] = None) -> None:
             sys.exit(f"dataset cache {cache} not found: build it with "
                      f"`python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v2.npz` (or use --synthetic)")
         t0 = time.time()
-        data = load_cache(cache)
+        data = load_cache(cache, devices=cfg.devices.grip_jitter.enabled)
         print(f"loaded {cache}: {data.cond.shape[0]:,} frames, {len(data.clip_len)} clips in {time.time() - t0:.0f} s",
               flush=True)
     run_dir = os.path.join(resolve_path(a.runs), cfg.name)
