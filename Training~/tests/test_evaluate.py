@@ -247,3 +247,15 @@ def test_leg_softness_reaches_the_decoder_and_only_the_legs(data):
                  ik_settings=E.decode_settings(foot_plant=0.0, leg_softness=S.MAX_SOFTNESS))["rows"][1]["metrics"]
     assert soft["LPE"] > hard["LPE"] + 0.5
     assert abs(soft["HPE"] - hard["HPE"]) < 1e-9 and abs(soft["UPE"] - hard["UPE"]) < 1e-9
+
+
+def test_the_output_filter_option_smooths_a_noisy_model_and_is_reported(data):
+    noisy = OracleModel(data, noise=0.02)
+    off = E.run([("noisy", noisy)], data, "heldout", [5], "none", predict=oracle_predict)
+    on = E.run([("noisy", noisy)], data, "heldout", [5], "none", predict=oracle_predict,
+               ik_settings=E.decode_settings(output_filter=S.OutputFilter(True, 2.0, 1.0)))
+    assert off["output_filter"] == "off" and on["output_filter"] == "2,1,1"
+    assert on["rows"][1]["metrics"]["Jitter"] < 0.5 * off["rows"][1]["metrics"]["Jitter"]
+    for k in ("Jitter", "Skate", "Ground"):  # the ground truth's own row does not depend on the decoding
+        assert on["rows"][0]["metrics"][k] == off["rows"][0]["metrics"][k]
+    assert abs(on["rows"][1]["metrics"]["HPE"] - off["rows"][1]["metrics"]["HPE"]) < 0.1
