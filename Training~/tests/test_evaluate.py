@@ -258,4 +258,5 @@ def test_the_output_filter_option_smooths_a_noisy_model_and_is_reported(data):
     assert on["rows"][1]["metrics"]["Jitter"] < 0.5 * off["rows"][1]["metrics"]["Jitter"]
     for k in ("Jitter", "Skate", "Ground"):  # the ground truth's own row does not depend on the decoding
         assert on["rows"][0]["metrics"][k] == off["rows"][0]["metrics"][k]
-    assert abs(on["rows"][1]["metrics"]["HPE"] - off["rows"][1]["metrics"]["HPE"]) < 0.1
+    # The hands still meet the controllers (here better: the noise on the wrist-in-controller offset is smoothed).
+    assert on["rows"][1]["metrics"]["HPE"] <= off["rows"][1]["metrics"]["HPE"] + 0.1
