@@ -155,3 +155,10 @@ def test_golden_metrics_file_is_reproducible(tmp_path):
     GM.write(str(tmp_path))
     fresh = assert_matches_committed(GM.NAME, str(tmp_path), rtol=1e-9, exact=("sequences", "nan_frame", "masks"))
     assert fresh["gt_Jitter"][0] > 0 and fresh["gt_Skate"][0] > 0 and fresh["pred_Jitter"][0] > fresh["gt_Jitter"][0]
+
+
+def test_golden_metrics_comparison_holds_with_transcendentals_one_ulp_off(tmp_path, transcendentals_one_ulp_off):
+    from egomdm_train import golden_metrics as GM
+    from egomdm_train.golden_format import assert_matches_committed
+    GM.write(str(tmp_path))
+    assert_matches_committed(GM.NAME, str(tmp_path), rtol=1e-6, exact=("sequences", "nan_frame", "masks"))

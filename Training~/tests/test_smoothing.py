@@ -94,3 +94,8 @@ def test_golden_filter_file_is_reproducible(tmp_path):
     sig = fresh["signals"].reshape(-1, 4)
     for i in range(len(G.PARAMS)):
         assert (fresh[f"filtered_{i}"].reshape(-1, 4)[:, 1:] != sig[:, 1:]).mean() > 0.5
+
+
+def test_golden_filter_comparison_holds_with_transcendentals_one_ulp_off(tmp_path, transcendentals_one_ulp_off):
+    G.write(str(tmp_path))
+    assert_matches_committed(G.NAME, str(tmp_path), rtol=1e-6, exact=("frames", "nan_frame", "sample_frames"))
