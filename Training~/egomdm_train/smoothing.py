@@ -27,10 +27,11 @@ _FIRST = CONTACTS.stop  # the contacts, before this, are not filtered
 @dataclass
 class OutputFilter:
     """C# ``OutputFilterSettings``: ``enabled``, ``min_cutoff`` (Hz), ``beta`` (Hz per unit/s),
-    ``derivative_cutoff`` (Hz). Off by default."""
+    ``derivative_cutoff`` (Hz). Off by default; enabled, the defaults are the best trade-off measured (the model
+    card, "Output filter")."""
     enabled: bool = False
-    min_cutoff: float = 1.0
-    beta: float = 1.0
+    min_cutoff: float = 4.0
+    beta: float = 20.0
     derivative_cutoff: float = 1.0
 
     def sanitized(self) -> "OutputFilter":

@@ -65,7 +65,7 @@ def test_settings_parse_and_sanitise():
         with pytest.raises(ValueError):
             F.OutputFilter.parse(bad)
     s = F.OutputFilter(True, float("nan"), -1.0, 1e9).sanitized()
-    assert (s.min_cutoff, s.beta, s.derivative_cutoff) == (1.0, 1.0, F.MAX_CUTOFF)
+    assert (s.min_cutoff, s.beta, s.derivative_cutoff) == (4.0, 20.0, F.MAX_CUTOFF)
 
 
 def test_decode_session_filters_only_when_enabled():

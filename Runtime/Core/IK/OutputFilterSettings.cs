@@ -22,8 +22,10 @@ namespace EgoMDM.Core
         /// <summary>Cutoff of the low-pass on the speed estimate itself, Hz (&gt; 0).</summary>
         public float derivativeCutoff;
 
-        public const float DefaultMinCutoff = 1f;
-        public const float DefaultBeta = 1f;
+        // The parameters enabling the filter gives: the best trade-off measured on held-out sessions (the model
+        // card, "Output filter").
+        public const float DefaultMinCutoff = 4f;
+        public const float DefaultBeta = 20f;
         public const float DefaultDerivativeCutoff = 1f;
         public const bool DefaultEnabled = false;
         /// <summary>Largest cutoff accepted, Hz: above the 30 Hz Nyquist limit of the 60 Hz tick the filter does
