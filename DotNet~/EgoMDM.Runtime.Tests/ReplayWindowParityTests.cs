@@ -39,6 +39,16 @@ namespace EgoMDM.Runtime.Tests
             }
         }
 
+        static double MaxDistance(Reconstruction cli, int frame, in BodyPose pose)
+        {
+            Span<Vec3> joints = stackalloc Vec3[Skeleton.JointCount];
+            pose.CopyPositions(joints);
+            double max = 0;
+            for (int j = 0; j < Skeleton.JointCount; j++)
+                max = Math.Max(max, Vec3.Distance(joints[j], cli.Joints[frame * Skeleton.JointCount + j]));
+            return max;
+        }
+
         [Test]
         public void AReplayGivesTheCliPosesForTheSameSessionAndSettings()
         {
@@ -75,7 +85,10 @@ namespace EgoMDM.Runtime.Tests
             AssertPose(cli, 17, window.Replay.CurrentPose, "seek back");
             IkSettings ik = replay.Tracker.Settings.ik;
             window.SetIk(IkPresets.Get("Stiff legs"));
+            window.SetFrame(window.FrameCount - 1);
             window.Complete();
+            Assert.That(MaxDistance(cli, window.FrameCount - 1, window.Replay.CurrentPose), Is.GreaterThan(1e-3),
+                "the IK change reached the replay (else the check below would hold trivially)");
             window.SetIk(ik);
             window.SetFrame(window.FrameCount - 1);
             while (window.IsCatchingUp) window.Update(0);
