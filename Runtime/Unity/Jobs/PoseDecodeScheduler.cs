@@ -32,6 +32,10 @@ namespace EgoMDM
         static NativeArray<DecodeRequest> s_Requests;
         static NativeArray<BodyPose> s_Poses;
         static int s_LastFrame = int.MinValue;
+        // While the poses are handed out, an avatar's listener may disable, enable or Evaluate avatars: the lists and
+        // the arrays the poses are read from must not move under the loop, so leaving marks the entry and the list
+        // is compacted after it.
+        static bool s_Applying, s_LeftWhileApplying;
 
         /// <summary>Avatars taking part.</summary>
         public static int Count => s_Bodies.Count;
@@ -95,6 +99,12 @@ namespace EgoMDM
         {
             int at = s_Bodies.IndexOf(body);
             if (at < 0) return;
+            if (s_Applying)
+            {
+                s_Bodies[at] = null;
+                s_LeftWhileApplying = true;
+                return;
+            }
             s_Bodies.RemoveAt(at);
             s_Counts.RemoveAt(at);
             if (s_Bodies.Count == 0) DisposeArrays();
@@ -102,7 +112,8 @@ namespace EgoMDM
 
         static void EnsureCapacity(int n)
         {
-            if (s_Requests.IsCreated && s_Requests.Length >= n) return;
+            // A join from a listener while the poses are read: the next frame's Run grows the arrays.
+            if (s_Applying || (s_Requests.IsCreated && s_Requests.Length >= n)) return;
             DisposeArrays();
             s_Requests = new NativeArray<DecodeRequest>(n, Allocator.Persistent, NativeArrayOptions.UninitializedMemory);
             s_Poses = new NativeArray<BodyPose>(n, Allocator.Persistent, NativeArrayOptions.UninitializedMemory);
@@ -122,7 +133,9 @@ namespace EgoMDM
         {
             if (frame == s_LastFrame) return;
             s_LastFrame = frame;
-            for (int i = 0; i < s_Groups.Count; i++) s_Groups[i].RunFrame();
+            // From the last: a batch whose model fails disables its avatars, and the last of them removes the group.
+            for (int i = s_Groups.Count - 1; i >= 0; i--)
+                if (i < s_Groups.Count) s_Groups[i].RunFrame();
             Run(null);
         }
 
@@ -131,6 +144,13 @@ namespace EgoMDM
 
         static void Run(EgoMDMBody only)
         {
+            if (s_Applying)
+            {
+                // Evaluate from a listener of this frame's poses: the arrays hold the others' poses, so this one
+                // decodes on the main thread.
+                if (only != null) only.ApplyPoses(ReadOnlySpan<BodyPose>.Empty);
+                return;
+            }
             if (s_Bodies.Count == 0) return;
             EnsureCapacity(s_Bodies.Count * RequestsPerAvatar);
             Span<DecodeRequest> requests = s_Requests.AsSpan();
@@ -150,18 +170,48 @@ namespace EgoMDM
                 handle.Complete();
             }
             ReadOnlySpan<BodyPose> poses = s_Poses.AsReadOnlySpan();
-            int at = 0;
-            for (int i = 0; i < s_Bodies.Count; i++)
+            int at = 0, bodies = s_Bodies.Count;
+            s_Applying = true;
+            try
             {
-                EgoMDMBody body = s_Bodies[i];
-                if (!Takes(body, only)) continue;
-                int count = s_Counts[i];
-                body.ApplyPoses(poses.Slice(at, count));
-                at += count;
+                for (int i = 0; i < bodies; i++)
+                {
+                    int count = s_Counts[i];
+                    EgoMDMBody body = s_Bodies[i];
+                    if (body != null && Takes(body, only))
+                    {
+                        // An avatar that cannot be written (its bones destroyed) would throw every frame and keep the
+                        // avatars after it from being written: it says so once and disables itself.
+                        try { body.ApplyPoses(poses.Slice(at, count)); }
+                        catch (Exception e)
+                        {
+                            Debug.LogError($"EgoMDM Body '{body.name}': writing the avatar failed ({e.GetType().Name}: {e.Message}). The component disables itself.", body);
+                            body.enabled = false;
+                        }
+                    }
+                    at += count;
+                }
+            }
+            finally
+            {
+                s_Applying = false;
+                if (s_LeftWhileApplying) Compact();
             }
         }
 
+        static void Compact()
+        {
+            s_LeftWhileApplying = false;
+            for (int i = s_Bodies.Count - 1; i >= 0; i--)
+            {
+                if (s_Bodies[i] != null) continue;
+                s_Bodies.RemoveAt(i);
+                s_Counts.RemoveAt(i);
+            }
+            if (s_Bodies.Count == 0) DisposeArrays();
+        }
+
         static bool Takes(EgoMDMBody body, EgoMDMBody only) =>
-            only != null ? body == only : !body.manualUpdate;
+            body != null && (only != null ? body == only : !body.manualUpdate);
     }
 }
