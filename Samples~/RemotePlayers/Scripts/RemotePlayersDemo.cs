@@ -27,6 +27,7 @@ namespace EgoMDM.Samples.RemotePlayers
             internal SessionFrames frames;
             internal RemotePlayerSender sender;
             internal LossyChannel channel;
+            internal GripToWrist grip;
             internal int next;
             internal double loopStart;
             internal long bodyChanges;
@@ -45,6 +46,7 @@ namespace EgoMDM.Samples.RemotePlayers
         int m_Seed = 1;
 
         readonly byte[] m_Buffer = new byte[PlayerMessage.MaxSize];
+        readonly DeviceReading[] m_Readings = new DeviceReading[DevicePose.DeviceCount];
         bool m_Running;
 
         void OnEnable()
@@ -79,7 +81,10 @@ namespace EgoMDM.Samples.RemotePlayers
             var settings = new LossyChannelSettings { loss = m_LossPercent / 100.0, latency = m_LatencyMs / 1000.0, jitter = m_JitterMs / 1000.0 };
             p.channel = new LossyChannel(settings, (ulong)(m_Seed * 2 + index));
             p.sender = RemotePlayerSender.Create();
-            p.sender.SetBody(SessionShape(session.metadata));
+            p.sender.SetBody(SessionReplay.ShapeOf(session));
+            // A session holds the model's controller frames, but a stream carries what a device source reads (grip
+            // poses), to which the receiving body applies GripToWrist once: send the grips that give the recording.
+            p.grip = GripToWrist.For(p.remoteBody.settings.controllerProfile);
             p.next = 0;
             p.loopStart = Time.realtimeSinceStartupAsDouble;
             p.bodyChanges = 0;
@@ -89,24 +94,28 @@ namespace EgoMDM.Samples.RemotePlayers
             return true;
         }
 
-        /// <summary>The recorded body, else the default one scaled to the recorded height.</summary>
-        static BodyShape SessionShape(SessionMetadata m)
-        {
-            if (m.restOffsets != null && m.restOffsets.Length == Skeleton.JointCount)
-            {
-                BodyShape s = BodyShape.FromOffsets(m.restOffsets);
-                if (s.IsValid) return s;
-            }
-            BodyShape d = BodyShape.Default;
-            return m.userHeight > 0.5f && m.userHeight < 2.5f ? d.Scaled(m.userHeight / d.Height) : d;
-        }
-
         void Update()
         {
             if (!m_Running) return;
             double now = Time.realtimeSinceStartupAsDouble;
             Step(m_PlayerA, now);
             Step(m_PlayerB, now);
+        }
+
+        ReadOnlySpan<DeviceReading> AsGrips(Player p, ReadOnlySpan<DeviceReading> recorded)
+        {
+            for (int d = 0; d < m_Readings.Length; d++)
+            {
+                DeviceReading r = recorded[d];
+                if (d != (int)Device.Head)
+                {
+                    DevicePose grip = p.grip.Inverse((Device)d, new DevicePose(r.position, r.rotation, r.isTracked, r.timestamp));
+                    r.position = grip.position;
+                    r.rotation = grip.rotation;
+                }
+                m_Readings[d] = r;
+            }
+            return m_Readings;
         }
 
         void Step(Player p, double now)
@@ -126,7 +135,7 @@ namespace EgoMDM.Samples.RemotePlayers
                     int b = p.sender.WriteBody(sendTime, m_Buffer);
                     if (b > 0) p.channel.Send(new ReadOnlySpan<byte>(m_Buffer, 0, b), now);
                 }
-                int n = p.sender.WriteFrame(sendTime, p.frames.Readings(p.next), m_Buffer);
+                int n = p.sender.WriteFrame(sendTime, AsGrips(p, p.frames.Readings(p.next)), m_Buffer);
                 if (n > 0) p.channel.Send(new ReadOnlySpan<byte>(m_Buffer, 0, n), now);
                 p.next++;
             }
