@@ -4,9 +4,9 @@ using System.Collections.Generic;
 namespace EgoMDM.Core
 {
     /// <summary>
-    /// A recording of a live body: each frame's device readings turned into samples by the body's own rules
-    /// (<see cref="DeviceGatherer"/>, then grip to wrist for the controller profile, so the session holds what the
-    /// tracker was fed and replays without a profile), and the body's poses as ground truth. Writes through
+    /// A recording of a live body: each frame's device readings turned into samples by the body's own code
+    /// (<see cref="DeviceFeed"/>: gathering, then grip to wrist once for the controller profile, so the session holds
+    /// what the tracker was fed and replays without a profile), and the body's poses as ground truth. Writes through
     /// <see cref="SessionRecorder"/> (chunks flushed as they fill, each flush interval forced to disk, never over an
     /// existing file). The recorder component and the editor tests drive it.
     /// </summary>
@@ -14,15 +14,14 @@ namespace EgoMDM.Core
     {
         public const string ControllerProfileTag = "controller_profile";
 
-        DeviceGatherer _gatherer = DeviceGatherer.Create();
-        readonly GripToWrist _gripToWrist;
+        DeviceFeed _feed;
         readonly DevicePose[] _samples = new DevicePose[DevicePose.DeviceCount];
         readonly bool[] _fresh = new bool[DevicePose.DeviceCount];
 
         public LiveRecording(SessionRecorder recorder, ControllerProfile profile)
         {
             Recorder = recorder ?? throw new ArgumentNullException(nameof(recorder));
-            _gripToWrist = GripToWrist.For(profile);
+            _feed = DeviceFeed.Create(GripToWrist.For(profile));
         }
 
         /// <summary>
@@ -45,15 +44,10 @@ namespace EgoMDM.Core
         public int AddReadings(ReadOnlySpan<DeviceReading> readings)
         {
             if (!Recorder.IsRecording) return 0;
-            _gatherer.Gather(readings, _samples, _fresh);
+            _feed.Feed(readings, _samples, _fresh, null);
             int n = 0;
             for (int d = 0; d < DevicePose.DeviceCount; d++)
-            {
-                if (!_fresh[d]) continue;
-                var device = (Device)d;
-                DevicePose sample = device == Device.Head ? _samples[d] : _gripToWrist.Apply(device, _samples[d]);
-                if (Recorder.RecordSample(device, sample)) n++;
-            }
+                if (_fresh[d] && Recorder.RecordSample((Device)d, _samples[d])) n++;
             return n;
         }
 

@@ -148,8 +148,10 @@ namespace EgoMDM.Core
         public bool IsLost(Device device) => _loss.IsLost(device);
 
         /// <summary>
-        /// One frame's device readings (head, left, right) turned into samples by the same rules the live body uses
-        /// (<see cref="DeviceGatherer"/>: repeated or stale readings add nothing). Returns how many samples it recorded.
+        /// One frame's device readings (head, left, right) turned into samples by the gathering rules the live body
+        /// uses (<see cref="DeviceGatherer"/>: repeated or stale readings add nothing), recorded as read: the
+        /// controllers are not mapped grip to wrist, so a session of live grip poses is recorded through
+        /// <see cref="LiveRecording"/> (what the body was fed). Returns how many samples it recorded.
         /// </summary>
         public int RecordReadings(ReadOnlySpan<DeviceReading> readings)
         {
