@@ -155,8 +155,9 @@ namespace EgoMDM
         void OnPose(EgoMDMBody b)
         {
             if (m_Recording == null || !m_RecordBody) return;
-            // The body shows the pose one display delay behind the devices' clock, which it ticks on.
-            m_Recording.AddPose(Time.realtimeSinceStartupAsDouble - b.settings.SanitizedDisplayDelay, b.currentPose);
+            // The body shows the pose it sampled one display delay behind the time it read its devices at this frame
+            // (its Update's clock reading, or Evaluate's time): the clock now, later in the frame, is not that time.
+            m_Recording.AddPose(b.frameTime - b.settings.SanitizedDisplayDelay, b.currentPose);
             CheckFault();
         }
 
