@@ -49,11 +49,54 @@ namespace EgoMDM.Runtime.Tests
                 Thread.Sleep(Timeout.Infinite);
                 return 0;
             }
-            Console.Error.WriteLine("usage: write-bvh PATH FRAMES | write-session PATH CHUNKS");
+            if (args.Length >= 3 && args[0] == "record-live")
+            {
+                // The recorder component's path and settings (LiveRecording on SessionRecorderSettings.Default):
+                // what its interval flushes made durable must survive the kill.
+                LiveRecording rec = LiveRecording.Start(args[1], args[2], BodyShape.Default, 1.7f, LiveProfile, 1.7e9, SessionRecorderSettings.Default);
+                for (int i = 0; i < LiveFrames; i++)
+                {
+                    rec.AddReadings(LiveReadings(i));
+                    rec.AddPose(LiveTime(i), LivePose(i));
+                    if (i % 16 == 0) Thread.Sleep(1);
+                }
+                Console.Out.WriteLine("recorded " + rec.Recorder.Path);
+                Console.Out.Flush();
+                Thread.Sleep(Timeout.Infinite);
+                return 0;
+            }
+            Console.Error.WriteLine("usage: write-bvh PATH FRAMES | write-session PATH CHUNKS | record-live FOLDER NAME");
             return 1;
         }
 
         public const int SamplesPerChunk = 4;
+
+        /// <summary>The live recording's frames (72 Hz, 4.7 s of the devices' clock) and controller profile.</summary>
+        public const int LiveFrames = 340;
+        public const ControllerProfile LiveProfile = ControllerProfile.MetaQuestTouch;
+
+        public static double LiveTime(int i) => 10.0 + i / 72.0;
+
+        /// <summary>Frame i's readings of the live recording (the left controller lost on frames 100..139).</summary>
+        public static DeviceReading[] LiveReadings(int i)
+        {
+            var head = new Vec3(0.003f * i, 1.6f, -0.002f * i);
+            var frame = new DeviceReading[3];
+            for (int d = 0; d < 3; d++)
+            {
+                bool tracked = !(d == 1 && i >= 100 && i < 140);
+                frame[d] = new DeviceReading
+                {
+                    connected = true, isTracked = tracked,
+                    trackingState = tracked ? DeviceTrackingFlags.PositionAndRotation : DeviceTrackingFlags.Rotation,
+                    position = d == 0 ? head : head + new Vec3(d == 1 ? -0.3f : 0.3f, -0.5f, 0.2f),
+                    rotation = Quat.AxisAngle(Vec3.UnitY, 0.01f * i + d), timestamp = LiveTime(i),
+                };
+            }
+            return frame;
+        }
+
+        public static BodyPose LivePose(int i) => BodyPose.Rest(BodyShape.Default, new Vec3(0.003f * i, 0.95f, -0.002f * i));
 
         /// <summary>Sample i of the child's recording, so the parent knows what every recovered sample must be.</summary>
         public static DeviceSample Sample(int i) =>

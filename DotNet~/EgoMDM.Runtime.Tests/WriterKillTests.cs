@@ -103,5 +103,58 @@ namespace EgoMDM.Runtime.Tests
             Assert.AreEqual(1, r.Damage.Count, string.Join("; ", r.Damage));
             Assert.AreEqual(SessionDamageKind.MissingEnd, r.Damage[0].Kind);
         }
+
+        [Test]
+        public void KilledLiveRecordingKeepsWhatItsFlushesWroteOnTheRecordersSettings()
+        {
+            string path;
+            using (Process child = WriterChildProcess.Start("record-live", _dir, "take"))
+            {
+                try
+                {
+                    string line = child.StandardOutput.ReadLine();
+                    StringAssert.StartsWith("recorded ", line, "the recorder did not get there (its errors are on stderr)");
+                    path = line.Substring("recorded ".Length);
+                }
+                finally
+                {
+                    Kill(child);
+                }
+            }
+            // What the live body was fed: its DeviceFeed on the same readings.
+            DeviceFeed feed = DeviceFeed.Create(GripToWrist.For(WriterChildProcess.LiveProfile));
+            var fed = new System.Collections.Generic.List<DeviceSample>();
+            var samples = new DevicePose[3];
+            var fresh = new bool[3];
+            for (int i = 0; i < WriterChildProcess.LiveFrames; i++)
+            {
+                feed.Feed(WriterChildProcess.LiveReadings(i), samples, fresh, null);
+                for (int d = 0; d < 3; d++) if (fresh[d]) fed.Add(new DeviceSample(d, samples[d]));
+            }
+            SessionReadResult r = SessionReader.ReadFile(path);
+            Assert.AreEqual(1, r.Damage.Count, string.Join("; ", r.Damage));
+            Assert.AreEqual(SessionDamageKind.MissingEnd, r.Damage[0].Kind, "only the END chunk is missing");
+            Session s = r.Session;
+            // A prefix of what was recorded, exactly...
+            Assert.That(s.samples.Length, Is.LessThanOrEqualTo(fed.Count));
+            for (int k = 0; k < s.samples.Length; k++)
+            {
+                DeviceSample e = fed[k], a = s.samples[k];
+                Assert.IsTrue(e.device == a.device && e.pose.timestamp == a.pose.timestamp && e.pose.isTracked == a.pose.isTracked
+                    && Vec3.Distance(e.pose.position, a.pose.position) < 1e-6f, "sample " + k);
+            }
+            for (int f = 0; f < s.FrameCount; f++)
+            {
+                Assert.AreEqual(WriterChildProcess.LiveTime(f), s.frameTimes[f], "frame " + f);
+                Assert.That(Vec3.Distance(WriterChildProcess.LivePose(f).rootPosition, s.rootPositions[f]), Is.LessThan(1e-6f), "frame " + f);
+            }
+            // ...that loses at most the last flush interval (1 s): every second was flushed as it passed (full chunks alone
+            // would lose the last 252 samples, 1.17 s).
+            double last = WriterChildProcess.LiveTime(WriterChildProcess.LiveFrames - 1);
+            double interval = SessionRecorderSettings.Default.flushInterval;
+            Assert.That(s.samples.Length, Is.GreaterThan(0));
+            Assert.That(s.samples[s.samples.Length - 1].pose.timestamp, Is.GreaterThanOrEqualTo(last - interval - 1.0 / 72.0), "samples");
+            Assert.That(s.frameTimes[s.FrameCount - 1], Is.GreaterThanOrEqualTo(last - interval - 1.0 / 72.0), "body frames");
+        }
     }
 }
