@@ -33,7 +33,7 @@ namespace EgoMDM.Runtime.Tests
 
         static Session[] Sessions()
         {
-            string dir = Path.Combine(BundledModel.PackageRoot, "Samples~", "HeadlessDemo", "Sessions");
+            string dir = BundledModel.SampleSessions;
             string[] files = Directory.GetFiles(dir, "*.egosession").OrderBy(f => f, StringComparer.Ordinal).ToArray();
             Assert.GreaterOrEqual(files.Length, 3, "bundled sample sessions");
             return files.Select(f =>

@@ -14,6 +14,9 @@ namespace EgoMDM.Runtime.Tests
     {
         public static string PackageRoot => Path.GetFullPath(Path.Combine(GoldenFile.Directory, "..", ".."));
 
+        /// <summary>The HeadlessDemo sample's recorded sessions.</summary>
+        public static string SampleSessions => Path.Combine(PackageRoot, "Samples~", "HeadlessDemo", "Sessions");
+
         public static string ModelFolder()
         {
             string dir = Environment.GetEnvironmentVariable("EGOMDM_MODEL_DIR");

@@ -21,7 +21,7 @@ namespace EgoMDM.Runtime.Tests
         [TestCase(2)]
         public void DeferredAndImmediateModesGiveTheSamePosesOnTheBundledModel(int updateEvery)
         {
-            string path = Path.Combine(BundledModel.PackageRoot, "Samples~", "HeadlessDemo", "Sessions",
+            string path = Path.Combine(BundledModel.SampleSessions,
                 "dataset-2_wave-both-hands_elderly_001.egosession");
             SessionReadResult r = SessionReader.ReadFile(path);
             Assert.IsTrue(r.IsClean, string.Join("; ", r.Damage));

@@ -53,7 +53,7 @@ namespace EgoMDM.Runtime.Tests
 
         static string[] Sessions()
         {
-            string dir = Path.Combine(BundledModel.PackageRoot, "Samples~", "HeadlessDemo", "Sessions");
+            string dir = BundledModel.SampleSessions;
             if (!Directory.Exists(dir)) return new string[0];
             string[] files = Directory.GetFiles(dir, "*.egosession");
             Array.Sort(files, StringComparer.Ordinal);

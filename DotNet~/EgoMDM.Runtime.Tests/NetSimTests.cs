@@ -12,7 +12,7 @@ namespace EgoMDM.Runtime.Tests
     [NonParallelizable]
     public class NetSimTests
     {
-        static string SessionPath => Path.Combine(BundledModel.PackageRoot, "Samples~", "HeadlessDemo", "Sessions",
+        static string SessionPath => Path.Combine(BundledModel.SampleSessions,
             "dataset-2_wave-both-hands_elderly_001.egosession");
 
         static BodyTracker Create(OnnxMotionModel model)

@@ -15,7 +15,7 @@ namespace EgoMDM.Runtime.Tests
     [NonParallelizable]
     public class ReplayWindowParityTests
     {
-        static string SessionPath => Path.Combine(BundledModel.PackageRoot, "Samples~", "HeadlessDemo", "Sessions",
+        static string SessionPath => Path.Combine(BundledModel.SampleSessions,
             "dataset-2_wave-both-hands_elderly_001.egosession");
 
         const ulong Seed = 7;
