@@ -106,6 +106,8 @@ namespace EgoMDM.Editor
             }
         }
 
+        static readonly Limb[] Limbs = { Limb.LeftArm, Limb.RightArm, Limb.LeftLeg, Limb.RightLeg };
+
         static void DrawPose(in BodyPose pose, System.Func<Vec3, Vector3> world, Color color, bool orbits)
         {
             System.Span<Vec3> joints = stackalloc Vec3[Skeleton.JointCount];
@@ -113,7 +115,7 @@ namespace EgoMDM.Editor
             DrawJoints(joints, world, color);
             if (!orbits) return;
             Handles.color = OrbitColor;
-            foreach (Limb limb in new[] { Limb.LeftArm, Limb.RightArm, Limb.LeftLeg, Limb.RightLeg })
+            foreach (Limb limb in Limbs)
             {
                 if (!IkOrbitCircle.TryOf(joints[Skeleton.LimbParent(limb)], joints[Skeleton.LimbMid(limb)], joints[Skeleton.LimbChild(limb)], out IkOrbitCircle c)) continue;
                 Vector3 center = world(c.Center);
