@@ -66,14 +66,18 @@ namespace EgoMDM.Runtime.Tests
             for (int i = 0; i < first.Length; i += 3)
                 moved = Math.Max(moved, Math.Sqrt(Sq(last[i] - first[i]) + Sq(last[i + 2] - first[i + 2])));
             Assert.Greater(moved, 0.1, "some joint moves more than 10 cm over the range (a walk)");
-            double perTick = 0;
+            // The largest joint move of each evaluation, over the range: a pose one evaluation late must fail the
+            // parity test at most evaluations, not only at the start-up jump.
+            var perTick = new double[frames - 1];
             for (int f = 1; f < frames; f++)
             {
                 double[] a = g.Get("joints_" + (f - 1)), b = g.Get("joints_" + f);
                 for (int i = 0; i < a.Length; i += 3)
-                    perTick = Math.Max(perTick, Math.Sqrt(Sq(b[i] - a[i]) + Sq(b[i + 1] - a[i + 1]) + Sq(b[i + 2] - a[i + 2])));
+                    perTick[f - 1] = Math.Max(perTick[f - 1], Math.Sqrt(Sq(b[i] - a[i]) + Sq(b[i + 1] - a[i + 1]) + Sq(b[i + 2] - a[i + 2])));
             }
-            Assert.Greater(perTick, 2 * ParityTolerance, "a joint moves more than twice the parity tolerance in one evaluation: a pose one tick off fails the parity test");
+            Array.Sort(perTick);
+            Assert.Greater(perTick[perTick.Length / 2], 2 * ParityTolerance,
+                "median largest joint move per evaluation (m): a pose one evaluation off fails the parity test");
             for (int f = 0; f < frames; f++)
             {
                 double[] j = g.Get("joints_" + f);
@@ -100,6 +104,26 @@ namespace EgoMDM.Runtime.Tests
             TestContext.WriteLine($"worst joint move from a {RoundingError} relative error on every network output, over {HeadlessPoseGolden.Frames} evaluations: {worst * 1000:0.000} mm");
             Assert.Greater(worst, 0.0, "the rounding reaches the poses (else this measures nothing)");
             Assert.Less(worst, ParityTolerance / 5, "rounding keeps a five-fold margin under the parity tolerance");
+        }
+
+        [Test]
+        public void ThePlayModeReaderReadsWhatTheWriterWrote()
+        {
+            var read = EgoMDM.Tests.Runtime.HeadlessPoses.Load(HeadlessPoseGolden.CommittedPath);
+            HeadlessPoseGolden.Run run = HeadlessPoseGolden.Play();
+            Assert.AreEqual(HeadlessPoseGolden.SessionFile, read.session);
+            Assert.AreEqual(run.manifest.EncoderSha256, read.encoderSha256);
+            Assert.AreEqual(run.manifest.DenoiserSha256, read.denoiserSha256);
+            Assert.AreEqual(64, read.encoderSha256.Length);
+            Assert.AreEqual(HeadlessPoseGolden.Frames, read.frames);
+            Assert.AreEqual(HeadlessPoseGolden.TimeOffset, read.timeOffset);
+            Assert.AreEqual(run.prefab.displayDelay, read.displayDelay);
+            for (int f = 0; f < read.frames; f++)
+            {
+                Assert.AreEqual(run.times[f], read.times[f] + read.timeOffset, 1e-9, "time " + f);
+                for (int j = 0; j < EgoMDM.Core.Skeleton.JointCount; j++)
+                    Assert.Less((read.Joint(f, j) - run.joints[f * EgoMDM.Core.Skeleton.JointCount + j]).Length, Tolerance, "joint " + j + " at " + f);
+            }
         }
 
         static double Sq(double v) => v * v;

@@ -33,51 +33,11 @@ namespace EgoMDM.Tests.Runtime
             base.TearDown();
         }
 
-        EgoMDMBody CreateBody(string name, IDeviceSource source, Transform space)
-        {
-            GameObject prefab = PackageAssets.LoadBodyPrefab();
-            Assert.IsNotNull(prefab, "the body prefab " + PackageAssets.BodyPrefabPath + " (play-mode tests run in the editor)");
-            // Configured under an inactive parent, so that it starts with the test's source, not the default one.
-            var holder = new GameObject(name);
-            _created.Add(holder);
-            holder.SetActive(false);
-            GameObject instance = UnityEngine.Object.Instantiate(prefab, holder.transform);
-            var body = instance.GetComponent<EgoMDMBody>();
-            Assert.IsNotNull(body, "the prefab has an EgoMDMBody");
-            body.deviceSource = source;
-            body.trackingSpace = space;
-            body.manualUpdate = true;
-            holder.SetActive(true);
-            Assert.IsTrue(body.isReady, name + " started (model loaded, mannequin built)");
-            return body;
-        }
+        EgoMDMBody CreateBody(string name, IDeviceSource source, Transform space) => PlaybackBodies.Create(name, source, space, _created);
 
-        Transform CreateTrackingSpace()
-        {
-            var space = new GameObject("Tracking Space");
-            _created.Add(space);
-            space.transform.SetPositionAndRotation(new Vector3(1.5f, 0f, -0.5f), Quaternion.Euler(0f, -40f, 0f));
-            return space.transform;
-        }
+        Transform CreateTrackingSpace() => PlaybackBodies.CreateTrackingSpace(_created);
 
-        // Distinct sample times from the moment every device has reported once.
-        static List<double> StepTimes(DeviceSample[] samples, int count)
-        {
-            var first = new double[DevicePose.DeviceCount];
-            for (int d = 0; d < first.Length; d++) first[d] = double.NaN;
-            foreach (DeviceSample s in samples)
-                if (double.IsNaN(first[s.device])) first[s.device] = s.pose.timestamp;
-            double start = Math.Max(first[0], Math.Max(first[1], first[2]));
-            var times = new List<double>();
-            foreach (DeviceSample s in samples)
-            {
-                double t = s.pose.timestamp;
-                if (t < start || (times.Count > 0 && t == times[times.Count - 1])) continue;
-                times.Add(t);
-                if (times.Count == count) break;
-            }
-            return times;
-        }
+        static List<double> StepTimes(DeviceSample[] samples, int count) => PlaybackBodies.StepTimes(samples, count);
 
         [TestCase("dataset-2_walk-turn-left_youthful_001.egosession")]
         [TestCase("martial_04.egosession")]

@@ -1,0 +1,66 @@
+using System;
+using System.Collections.Generic;
+using EgoMDM.Core;
+using NUnit.Framework;
+using UnityEngine;
+
+namespace EgoMDM.Tests.Runtime
+{
+    /// <summary>
+    /// What the session playback tests share: the body prefab instantiated with a test's device source and tracking
+    /// space, a moved and turned tracking space, and the evaluation times of a session.
+    /// </summary>
+    static class PlaybackBodies
+    {
+        /// <summary>
+        /// The body prefab driven by <paramref name="source"/> in <paramref name="space"/>, updated only by
+        /// <see cref="EgoMDMBody.Evaluate"/>; its holder goes to <paramref name="created"/> for the tear-down.
+        /// </summary>
+        public static EgoMDMBody Create(string name, IDeviceSource source, Transform space, List<GameObject> created)
+        {
+            GameObject prefab = PackageAssets.LoadBodyPrefab();
+            Assert.IsNotNull(prefab, "the body prefab " + PackageAssets.BodyPrefabPath + " (play-mode tests run in the editor)");
+            // Configured under an inactive parent, so that it starts with the test's source, not the default one.
+            var holder = new GameObject(name);
+            created.Add(holder);
+            holder.SetActive(false);
+            GameObject instance = UnityEngine.Object.Instantiate(prefab, holder.transform);
+            var body = instance.GetComponent<EgoMDMBody>();
+            Assert.IsNotNull(body, "the prefab has an EgoMDMBody");
+            body.deviceSource = source;
+            body.trackingSpace = space;
+            body.manualUpdate = true;
+            holder.SetActive(true);
+            Assert.IsTrue(body.isReady, name + " started (model loaded, mannequin built)");
+            return body;
+        }
+
+        /// <summary>A tracking space away from the world's origin and turned, so that a missed transform shows.</summary>
+        public static Transform CreateTrackingSpace(List<GameObject> created)
+        {
+            var space = new GameObject("Tracking Space");
+            created.Add(space);
+            space.transform.SetPositionAndRotation(new Vector3(1.5f, 0f, -0.5f), Quaternion.Euler(0f, -40f, 0f));
+            return space.transform;
+        }
+
+        /// <summary>Distinct sample times from the moment every device has reported once, at most <paramref name="count"/>.</summary>
+        public static List<double> StepTimes(DeviceSample[] samples, int count)
+        {
+            var first = new double[DevicePose.DeviceCount];
+            for (int d = 0; d < first.Length; d++) first[d] = double.NaN;
+            foreach (DeviceSample s in samples)
+                if (double.IsNaN(first[s.device])) first[s.device] = s.pose.timestamp;
+            double start = Math.Max(first[0], Math.Max(first[1], first[2]));
+            var times = new List<double>();
+            foreach (DeviceSample s in samples)
+            {
+                double t = s.pose.timestamp;
+                if (t < start || (times.Count > 0 && t == times[times.Count - 1])) continue;
+                times.Add(t);
+                if (times.Count == count) break;
+            }
+            return times;
+        }
+    }
+}
