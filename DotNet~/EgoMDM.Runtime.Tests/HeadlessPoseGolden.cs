@@ -115,6 +115,9 @@ namespace EgoMDM.Runtime.Tests
             text.Append("# controller frames, what the prefab's grip-to-wrist gives for the grip poses the test feeds), Update(t)\n");
             text.Append("# and joints_<i> = Sample(t - display_delay) (the prefab's currentPose), 22 joints x xyz, tracking space.\n");
             text.Append("# session: ").Append(SessionFile).Append('\n');
+            text.Append("# range: the first ").Append(Frames.ToString(CultureInfo.InvariantCulture)).Append(" evaluations, session seconds ")
+                .Append((times[0] - TimeOffset).ToString("0.000", CultureInfo.InvariantCulture)).Append(" to ")
+                .Append((times[Frames - 1] - TimeOffset).ToString("0.000", CultureInfo.InvariantCulture)).Append(", the session played from its start\n");
             text.Append("# encoder_sha256: ").Append(manifest.EncoderSha256).Append('\n');
             text.Append("# denoiser_sha256: ").Append(manifest.DenoiserSha256).Append('\n');
             text.Append("# settings (").Append(PrefabPath).Append("): ").Append(prefab.Describe()).Append('\n');
