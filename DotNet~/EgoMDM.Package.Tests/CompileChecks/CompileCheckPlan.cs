@@ -148,6 +148,9 @@ namespace EgoMDM.Package.Tests
             if (editor) defines.Add("UNITY_EDITOR");
             if (tests) defines.Add("UNITY_INCLUDE_TESTS");
             if (installed.ContainsKey("com.unity.inputsystem")) defines.Add("ENABLE_INPUT_SYSTEM");
+            // Unity defines ENABLE_VR on the platforms that have the XR module (desktop, Android, the editor): the
+            // ones a VR package builds for. Without it the Input System's XR devices, and the code using them, vanish.
+            if (installed.ContainsKey("com.unity.modules.xr")) defines.Add("ENABLE_VR");
             foreach (var vd in a.VersionDefines)
             {
                 bool on = vd.Resource == "Unity"

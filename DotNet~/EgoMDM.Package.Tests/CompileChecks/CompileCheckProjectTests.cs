@@ -108,12 +108,12 @@ namespace EgoMDM.Package.Tests
             Assert.That(rt.Defines, Does.Not.Contain("UNITY_EDITOR"));
             Assert.That(rt.Defines, Does.Contain("UNITY_6000_0_OR_NEWER"));
             Assert.That(rt.Installed.ContainsKey("com.unity.sentis"), Is.True);
+            // The device sources compile only on a VR platform with the Input System (ENABLE_VR, ENABLE_INPUT_SYSTEM):
+            // without those defines the check would compile none of them and pass.
+            Assert.That(rt.Defines, Does.Contain("ENABLE_VR"));
+            Assert.That(rt.Defines, Does.Contain("ENABLE_INPUT_SYSTEM"));
             var vd = runtime.Single(c => c.Variant == null).Asmdef.VersionDefines.Where(v => v.Resource == "com.unity.ai.inference").ToList();
-            if (vd.Count == 0)
-            {
-                Assert.That(runtime.Count, Is.EqualTo(1));
-                Assert.Pass("Runtime/EgoMDM.asmdef has no Inference Engine versionDefine yet (the unity-inference branch adds it)");
-            }
+            Assert.That(vd.Count, Is.EqualTo(1), "Runtime/EgoMDM.asmdef switches to Inference Engine through one versionDefine");
             var ie = runtime.Single(c => c.Variant == vd[0].Define);
             Assert.That(ie.Defines, Does.Contain(vd[0].Define));
             Assert.That(ie.Installed.ContainsKey("com.unity.sentis"), Is.False);
