@@ -63,22 +63,7 @@ namespace EgoMDM.Runtime.Tests
             return SessionWriter.ToBytes(session, 100, 60);
         }
 
-        static int Run(out string stdout, out string stderr, params string[] args)
-        {
-            TextWriter oldOut = Console.Out, oldErr = Console.Error;
-            var o = new StringWriter();
-            var e = new StringWriter();
-            Console.SetOut(o);
-            Console.SetError(e);
-            try { return Program.Main(args); }
-            finally
-            {
-                Console.SetOut(oldOut);
-                Console.SetError(oldErr);
-                stdout = o.ToString();
-                stderr = e.ToString();
-            }
-        }
+        static int Run(out string stdout, out string stderr, params string[] args) => CliRunner.Run(out stdout, out stderr, args);
 
         [Test]
         public void DamageWarningSaysWhichChunksWereLostAndWhen()

@@ -11,12 +11,11 @@ NaN at frame ``nan_frame`` that restarts that channel, written as 0 and not comp
 """
 from __future__ import annotations
 
-import argparse
 
 import numpy as np
 
 from . import smoothing as F
-from .golden_format import GOLDEN_DIR, write_golden
+from .golden_format import GOLDEN_DIR, write_golden, run_writer
 
 NAME = "filter.txt"
 FRAMES = 90
@@ -67,11 +66,7 @@ def write(out_dir: str = GOLDEN_DIR) -> str:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="egomdm_train.golden_filter", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", default=GOLDEN_DIR)
-    a = ap.parse_args(argv)
-    print(write(a.out))
+    run_writer("egomdm_train.golden_filter", __doc__, write, argv)
 
 
 if __name__ == "__main__":

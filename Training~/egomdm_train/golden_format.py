@@ -5,6 +5,7 @@ The C# side is Tests/Editor/Core/Support/GoldenFile.cs.
 """
 from __future__ import annotations
 
+import argparse
 import os
 from typing import Dict, Iterable, Mapping, Sequence
 
@@ -72,3 +73,11 @@ def assert_matches_committed(name: str, fresh_dir: str, rtol: float, exact: Sequ
             scale = float(np.max(np.abs(committed[k]))) if committed[k].size else 0.0
             np.testing.assert_allclose(fresh[k], committed[k], rtol=rtol, atol=rtol * scale, err_msg=f"{name}:{k}")
     return fresh
+
+
+def run_writer(prog: str, description: str, write, argv=None) -> None:
+    """The command line the golden writers share: ``--out DIR`` (default ``Tests/Golden``); prints the file written."""
+    ap = argparse.ArgumentParser(prog=prog, description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=GOLDEN_DIR)
+    a = ap.parse_args(argv)
+    print(write(a.out))

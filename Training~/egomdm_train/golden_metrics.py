@@ -11,12 +11,11 @@ Ground, Penetration, Floating, HPE_masked.
 """
 from __future__ import annotations
 
-import argparse
 
 import numpy as np
 
 from . import metrics as M
-from .golden_format import GOLDEN_DIR, write_golden
+from .golden_format import GOLDEN_DIR, write_golden, run_writer
 
 NAME = "metrics.txt"
 SEQUENCES = (40, 25)
@@ -70,11 +69,7 @@ def write(out_dir: str = GOLDEN_DIR) -> str:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="egomdm_train.golden_metrics", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", default=GOLDEN_DIR)
-    a = ap.parse_args(argv)
-    print(write(a.out))
+    run_writer("egomdm_train.golden_metrics", __doc__, write, argv)
 
 
 if __name__ == "__main__":

@@ -13,12 +13,11 @@ before planting, so the C# side sees exactly the numbers the expected outputs ca
 """
 from __future__ import annotations
 
-import argparse
 
 import numpy as np
 
 from . import sample as S
-from .golden_format import GOLDEN_DIR, write_golden
+from .golden_format import GOLDEN_DIR, write_golden, run_writer
 
 NAME = "footplant.txt"
 WEIGHTS = (0.5, 1.0, 0.0)
@@ -84,11 +83,7 @@ def write(out_dir: str = GOLDEN_DIR) -> str:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="egomdm_train.golden_plant", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", default=GOLDEN_DIR)
-    a = ap.parse_args(argv)
-    print(write(a.out))
+    run_writer("egomdm_train.golden_plant", __doc__, write, argv)
 
 
 if __name__ == "__main__":

@@ -105,9 +105,10 @@ namespace EgoMDM.Package.Tests
             return Simplify(stub) == Simplify(real);
         }
 
-        static string Simplify(string t)
+        /// <summary>Keeps only each name's last segment, so "?Foo&lt;System.Int32&gt;" and "Ns.Foo`1&lt;System.Int32&gt;" both read
+        /// "Foo&lt;Int32&gt;": how names compare when the index could not resolve one of them.</summary>
+        internal static string Simplify(string t)
         {
-            // Keep only each name's last segment, so "?Foo<System.Int32>" ~ "Ns.Foo`1<System.Int32>".
             var sb = new System.Text.StringBuilder();
             var token = new System.Text.StringBuilder();
             void Flush()

@@ -139,30 +139,7 @@ namespace EgoMDM.Package.Tests
         static string LooseKey(ApiMember m)
         {
             if (m.Kind == "field" || m.Kind == "event" || (m.Kind == "property" && m.Parameters.Count == 0)) return m.Name;
-            return m.Name + "``" + m.Arity + "(" + string.Join(",", m.Parameters.Select(p => Loose(p.Type) + (p.Modifier == "ref" || p.Modifier == "out" || p.Modifier == "in" ? "&" : ""))) + ")";
-        }
-
-        static string Loose(string type)
-        {
-            // Reduce "Ns.A`1<Ns.B>" and "?A`1<?B>" alike to "A<B>".
-            var sb = new System.Text.StringBuilder();
-            var token = new System.Text.StringBuilder();
-            void Flush()
-            {
-                string s = token.ToString().TrimStart('?');
-                int tick = s.IndexOf('`');
-                if (tick >= 0) s = s.Substring(0, tick);
-                int dot = s.LastIndexOf('.');
-                sb.Append(dot >= 0 ? s.Substring(dot + 1) : s);
-                token.Clear();
-            }
-            foreach (char c in type)
-            {
-                if (char.IsLetterOrDigit(c) || c == '.' || c == '_' || c == '`' || c == '?' || c == '!') token.Append(c);
-                else { Flush(); sb.Append(c); }
-            }
-            Flush();
-            return sb.ToString();
+            return m.Name + "``" + m.Arity + "(" + string.Join(",", m.Parameters.Select(p => ApiMember.Simplify(p.Type) + (p.Modifier == "ref" || p.Modifier == "out" || p.Modifier == "in" ? "&" : ""))) + ")";
         }
     }
 }
