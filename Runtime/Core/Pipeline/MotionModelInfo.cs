@@ -5,7 +5,7 @@ namespace EgoMDM.Core
     /// <summary>
     /// The parts of egomdm.json that the per-frame pipeline needs beside the two networks: sampling mode, the
     /// sample normalisation (x = x_norm * std + mean) and the default number of DDIM steps. Backends fill it from
-    /// the JSON they load; the core never parses JSON so that it stays engine-agnostic.
+    /// the manifest (<see cref="ModelManifest.ToModelInfo"/>), which the core parses itself so that Unity and the CLI read it alike.
     /// </summary>
     public sealed class MotionModelInfo
     {
