@@ -5,6 +5,7 @@ using System.IO;
 using System.Text;
 using EgoMDM.Core;
 using EgoMDM.Onnx;
+using EgoMDM.Tests.Runtime;
 
 namespace EgoMDM.Runtime.Tests
 {
@@ -63,7 +64,7 @@ namespace EgoMDM.Runtime.Tests
             };
             Session session = SessionReader.ReadFile(Path.Combine(root, "Samples~", "HeadlessDemo", "Sessions", SessionFile)).Session;
             DeviceSample[] samples = SortedSamples(session, TimeOffset);
-            List<double> times = StepTimes(samples, Frames);
+            List<double> times = PlaybackSchedule.StepTimes(samples, Frames);
             if (times.Count < Frames) throw new InvalidOperationException($"{SessionFile} has {times.Count} evaluation times, fewer than {Frames}");
             run.times = times.ToArray();
 
@@ -164,25 +165,6 @@ namespace EgoMDM.Runtime.Tests
             var sorted = new DeviceSample[indexed.Count];
             for (int i = 0; i < sorted.Length; i++) sorted[i] = indexed[i].Value;
             return sorted;
-        }
-
-        /// <summary>Distinct sample times from the moment every device has reported once (SessionPlaybackTests' StepTimes).</summary>
-        public static List<double> StepTimes(DeviceSample[] samples, int count)
-        {
-            var first = new double[DevicePose.DeviceCount];
-            for (int d = 0; d < first.Length; d++) first[d] = double.NaN;
-            foreach (DeviceSample s in samples)
-                if (double.IsNaN(first[s.device])) first[s.device] = s.pose.timestamp;
-            double start = Math.Max(first[0], Math.Max(first[1], first[2]));
-            var times = new List<double>();
-            foreach (DeviceSample s in samples)
-            {
-                double t = s.pose.timestamp;
-                if (t < start || (times.Count > 0 && t == times[times.Count - 1])) continue;
-                times.Add(t);
-                if (times.Count == count) break;
-            }
-            return times;
         }
     }
 }

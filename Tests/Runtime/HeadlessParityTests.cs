@@ -62,7 +62,7 @@ namespace EgoMDM.Tests.Runtime
 
             Session session = PackageAssets.LoadSession(golden.session);
             DeviceSample[] samples = SessionDeviceSource.SortedSamples(session, golden.timeOffset, body.settings.controllerProfile);
-            List<double> times = PlaybackBodies.StepTimes(samples, golden.frames);
+            List<double> times = PlaybackSchedule.StepTimes(samples, golden.frames);
             Assert.AreEqual(golden.frames, times.Count, "evaluation times in " + golden.session);
             Animator[] animators = body.gameObject.GetComponentsInChildren<Animator>(true);
             Assert.AreEqual(1, animators.Length, "the body drives one humanoid (the mannequin by default)");

@@ -37,7 +37,7 @@ namespace EgoMDM.Tests.Runtime
 
         Transform CreateTrackingSpace() => PlaybackBodies.CreateTrackingSpace(_created);
 
-        static List<double> StepTimes(DeviceSample[] samples, int count) => PlaybackBodies.StepTimes(samples, count);
+        static List<double> StepTimes(DeviceSample[] samples, int count) => PlaybackSchedule.StepTimes(samples, count);
 
         [TestCase("dataset-2_walk-turn-left_youthful_001.egosession")]
         [TestCase("martial_04.egosession")]
