@@ -15,7 +15,8 @@ namespace EgoMDM.Cli
             "  reconstruct  one session to a BVH file\n" +
             "  eval         metrics over sessions with ground truth\n" +
             "  bench        per-frame latency and allocation of the pipeline\n" +
-            "  netsim       remote players: sessions streamed through a lossy network and rebuilt\n\n" +
+            "  netsim       remote players: sessions streamed through a lossy network and rebuilt\n" +
+            "  grip         copies of sessions with the controllers' grip displaced and turned (what a wrong offset costs)\n\n" +
             "exit codes: 0 ok, 1 usage, 2 input error, 3 model error\n";
 
         public static int Main(string[] args)

@@ -12,7 +12,7 @@ namespace EgoMDM.Cli
         public const string Help =
             "  --model DIR     model folder with egomdm.json (default: the bundled Runtime/Models)\n" +
             "  --steps K       DDIM steps per frame, 1..1000 (default: the model's, 5)\n" +
-            "  --seed N        seed of the diffusion noise and of --masking seed; session i of a list uses N + i,\n" +
+            "  --seed N        seed of the diffusion noise (and of --masking seed where a command has it); session i of a list uses N + i,\n" +
             "                  as the trainer's evaluate does per clip (default 12345)\n" +
             "  --noise-refresh R  share of the diffusion noise redrawn each frame, 0..1: 0 keeps one draw per\n" +
             "                  session (temporally coherent, default), 1 draws independent noise per frame\n" +

@@ -17,7 +17,7 @@ namespace EgoMDM.Editor
     {
         static readonly string[] ModelFields = { "m_Animator", "m_TrackingSpace", "m_EncoderModel", "m_DenoiserModel", "m_ModelManifest", "m_InferenceDevice", "m_ManualUpdate" };
         static readonly string[] TuningFields = { "samplingSteps", "noiseSeed", "noiseRefresh", "userHeight", "controllerProfile", "retargetMode", "displayDelay" };
-        static readonly string[] IkFields = { "leftArm", "rightArm", "leftLeg", "rightLeg", "headAnchorWeight", "footPlantWeight" };
+        static readonly string[] IkFields = { "leftArm", "rightArm", "leftLeg", "rightLeg", "headAnchorWeight", "footPlantWeight", "outputFilter" };
 
         internal static readonly Color JointColor = new Color(0.3f, 0.8f, 1f, 1f);
         internal static readonly Color OrbitColor = new Color(1f, 0.85f, 0.2f, 1f);

@@ -14,7 +14,7 @@ namespace EgoMDM.Cli
             "usage: egomdm reconstruct SESSION.egosession --out FILE.bvh [--png FILE.png] [--masking MODE] [options]\n\n" +
             "Reconstructs the full body of one recorded session and writes it as BVH (60 fps).\n\n" +
             "  --out FILE.bvh  output BVH (required)\n" +
-            "  --png FILE.png  also draw a filmstrip (prediction beside the ground truth, if recorded)\n" +
+            "  --png FILE.png  also draw a filmstrip (prediction below the ground truth, if recorded)\n" +
             "  --masking MODE  none|seed|left|right|both: hide controller positions (default none)\n" +
             TrackerOptions.Help;
 

@@ -9,7 +9,7 @@ namespace EgoMDM
     /// Records what the devices reported and what the body did into a session (.egosession) while playing:
     /// each frame's readings as the body was given them and each pose it showed, as ground truth. The file is
     /// written as it goes (chunks flushed as they fill, each second forced to disk), so a crash loses at most
-    /// the last second; an existing file is never replaced (<c>name (2).egosession</c> is taken instead).
+    /// the last second; an existing file is never replaced (<c>name (1).egosession</c>, then <c>(2)</c>, ... is taken instead).
     /// <para>The component puts a <see cref="RecordingDeviceSource"/> between the body and its device source at
     /// Awake (it runs before the body's OnEnable); added to a body that is already running, it restarts the body
     /// once so that the body reads through it. A folder that cannot be written refuses to start
