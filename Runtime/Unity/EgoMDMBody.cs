@@ -104,7 +104,8 @@ namespace EgoMDM
         public TextAsset modelManifest { get => m_ModelManifest; set => m_ModelManifest = value; }
         public InferenceDevice inferenceDevice { get => m_InferenceDevice; set => m_InferenceDevice = value; }
 
-        /// <summary>The settings; sampling and IK changes apply at once, the rest at the next enable.</summary>
+        /// <summary>The settings; sampling, IK, controller profile, retarget mode, height and display delay apply at once,
+        /// the noise seed and refresh at the next enable (they start a session).</summary>
         public EgoMDMBodySettings settings
         {
             get => m_Settings;
@@ -114,6 +115,16 @@ namespace EgoMDM
                 if (m_Tracker == null) return;
                 m_Tracker.SamplingSteps = value.samplingSteps > 0 ? value.samplingSteps : m_Tracker.Sampler.Info.DefaultSamplingSteps;
                 m_Tracker.SetIk(value.ik);
+                // Tuning applies while playing: the controllers' offsets (the feed keeps what it has gathered), the
+                // retargeting and the height. The noise seed and refresh take effect at the next enable (a new session).
+                m_Feed.gripToWrist = GripToWrist.For(value.controllerProfile);
+                if (m_Driver != null) m_Driver.mode = value.retargetMode;
+                if (value.TryGetUserShape(out BodyShape shape, out string heightError))
+                {
+                    m_UserShape = shape;
+                    m_Tracker.SetShape(m_UserShape);
+                }
+                else Debug.LogWarning($"EgoMDM Body '{name}': {heightError}; the body is unchanged.", this);
             }
         }
 
