@@ -132,6 +132,28 @@ namespace EgoMDM.Tests.Runtime
         }
 
         [Test]
+        public void AHeightChangedThroughTheSettingsAppliesWhilePlaying()
+        {
+            // The inspector writes the serialised settings and re-assigns them (EgoMDMBodyEditor.ApplyLive).
+            var source = new WalkingSource();
+            EgoMDMBody body = Create(source, true);
+            Run(body, source, 72, 0.0);
+            EgoMDMBodySettings s = body.settings;
+            s.userHeight = 1.55f;
+            body.settings = s;
+            Assert.AreEqual(1.55f, body.userShape.Height, 1e-3f, "the body takes the new height at once");
+            Run(body, source, 72, 1.0);
+            BodyShape shape = body.userShape;
+            float bone = (body.currentPose.Position((int)Joint.LeftKnee) - body.currentPose.Position((int)Joint.LeftHip)).Length;
+            Assert.AreEqual(shape.BoneLength((int)Joint.LeftKnee), bone, 1e-3f, "and decodes with it");
+
+            s.userHeight = 3.5f; // refused by the core: the body stays as it was
+            LogAssert.Expect(LogType.Warning, new Regex("the body is unchanged"));
+            body.settings = s;
+            Assert.AreEqual(1.55f, body.userShape.Height, 1e-3f);
+        }
+
+        [Test]
         public void AHeightMeasurementOfAWalkingUserGivesUpWithOneWarning()
         {
             var source = new WalkingSource();
