@@ -12,26 +12,9 @@ namespace EgoMDM.Runtime.Tests
     /// output replaces an input or a recording, whole or in part.
     /// </summary>
     [NonParallelizable]
-    public class CliOutputTests
+    public class CliOutputTests : CliTestFolder
     {
-        string _dir;
-        TinyModelFolder _model;
-
-        [OneTimeSetUp]
-        public void Setup()
-        {
-            _dir = Path.Combine(Path.GetTempPath(), "egomdm-cli-out-" + Guid.NewGuid().ToString("N"));
-            Directory.CreateDirectory(_dir);
-            _model = new TinyModelFolder().Write();
-        }
-
-        [OneTimeTearDown]
-        public void TearDown()
-        {
-            _model.Dispose();
-            try { Directory.Delete(_dir, true); }
-            catch (IOException) { }
-        }
+        protected override string FolderPrefix => "egomdm-cli-out-";
 
         /// <summary>90 frames of a walk: 324 samples (head, left, right at 72 Hz) in DEVS chunks of 100, BODY in chunks of 60.</summary>
         static byte[] Walk()
@@ -62,8 +45,6 @@ namespace EgoMDM.Runtime.Tests
             session.SetGroundTruth(times, roots, joints, rots);
             return SessionWriter.ToBytes(session, 100, 60);
         }
-
-        static int Run(out string stdout, out string stderr, params string[] args) => CliRunner.Run(out stdout, out stderr, args);
 
         [Test]
         public void DamageWarningSaysWhichChunksWereLostAndWhen()

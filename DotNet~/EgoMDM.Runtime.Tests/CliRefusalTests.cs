@@ -12,29 +12,9 @@ namespace EgoMDM.Runtime.Tests
     /// exit code, never a stack trace or a destroyed input.
     /// </summary>
     [NonParallelizable]
-    public class CliRefusalTests
+    public class CliRefusalTests : CliTestFolder
     {
-        string _dir;
-        TinyModelFolder _model;
-
-        [OneTimeSetUp]
-        public void Setup()
-        {
-            _dir = Path.Combine(Path.GetTempPath(), "egomdm-refusal-" + Guid.NewGuid().ToString("N"));
-            Directory.CreateDirectory(_dir);
-            _model = new TinyModelFolder().Write();
-        }
-
-        [OneTimeTearDown]
-        public void TearDown()
-        {
-            _model.Dispose();
-            try { Directory.Delete(_dir, true); } catch (IOException) { }
-        }
-
-        static int Run(out string stdout, out string stderr, params string[] args) => CliRunner.Run(out stdout, out stderr, args);
-
-        string PathOf(string name) => Path.Combine(_dir, name);
+        protected override string FolderPrefix => "egomdm-refusal-";
 
         /// <summary>
         /// A walking session written with the core's streaming <see cref="SessionWriter"/>: three devices at 60 Hz,

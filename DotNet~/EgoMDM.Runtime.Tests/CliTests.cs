@@ -10,27 +10,16 @@ namespace EgoMDM.Runtime.Tests
 {
     /// <summary>The `egomdm` verbs end to end on a tiny model and a synthetic session: outputs, exit codes, messages.</summary>
     [NonParallelizable]
-    public class CliTests
+    public class CliTests : CliTestFolder
     {
-        string _dir;
-        TinyModelFolder _model;
+        protected override string FolderPrefix => "egomdm-cli-";
 
         [OneTimeSetUp]
         public void Setup()
         {
-            _dir = Path.Combine(Path.GetTempPath(), "egomdm-cli-" + Guid.NewGuid().ToString("N"));
-            Directory.CreateDirectory(_dir);
-            _model = new TinyModelFolder().Write();
             WriteSession(Path.Combine(_dir, "walk.egosession"), 90, withTruth: true);
             WriteSession(Path.Combine(_dir, "nobody.egosession"), 30, withTruth: false);
             File.WriteAllText(Path.Combine(_dir, "notes.egosession"), "not a session");
-        }
-
-        [OneTimeTearDown]
-        public void TearDown()
-        {
-            _model.Dispose();
-            try { Directory.Delete(_dir, true); } catch (IOException) { }
         }
 
         static void WriteSession(string path, int frames, bool withTruth)
@@ -66,8 +55,6 @@ namespace EgoMDM.Runtime.Tests
             }
             SessionWriter.WriteFile(path, session);
         }
-
-        static int Run(out string stdout, out string stderr, params string[] args) => CliRunner.Run(out stdout, out stderr, args);
 
         [TestCase("demo"), TestCase("reconstruct"), TestCase("eval"), TestCase("bench")]
         public void EveryVerbHasHelp(string verb)
