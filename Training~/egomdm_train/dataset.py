@@ -2,6 +2,8 @@
 
     python3 -m egomdm_train.dataset build --out Training~/cache/dataset-v2.npz [--variants 3]
         [--amass DIR [--amass-up z|y] [--amass-heldout PATTERN ...]]
+    python3 -m egomdm_train.dataset build --out Training~/cache/dataset-release.npz --train-heldout
+                                         # the release model's cache: every clip trains but random-val
     python3 -m egomdm_train.dataset build --out Training~/cache/heldout-bodies.npz --only heldout \
         --heldout-heights 1.2 1.5 1.9        # the held-out clips on other bodies (evaluate --by-height)
 
@@ -87,12 +89,20 @@ def discover_amass(amass_root: str, heldout_patterns: Sequence[str] = ()) -> Lis
     return out
 
 
-def assign_splits(clips: Sequence[ClipSource], seed: int = 0) -> np.ndarray:
-    splits = np.array([SPLIT_HELDOUT if c.heldout or c.style in HELDOUT_STYLES.get(c.dataset, ()) else SPLIT_TRAIN
-                       for c in clips], dtype=np.int8)
+def is_heldout_clip(c: ClipSource) -> bool:
+    """Held out by the validation recipe: an unseen style, or an AMASS path matching --amass-heldout."""
+    return c.heldout or c.style in HELDOUT_STYLES.get(c.dataset, ())
+
+
+def assign_splits(clips: Sequence[ClipSource], seed: int = 0, train_heldout: bool = False) -> np.ndarray:
+    """``train_heldout`` (the release cache) puts the held-out clips into the train split. They take no part
+    in the random-val draw, so the random-val split holds the same clips as without the flag and the two
+    models' random-val figures are measured on the same motion."""
+    held = np.array([is_heldout_clip(c) for c in clips], dtype=bool)
+    splits = np.where(held, SPLIT_TRAIN if train_heldout else SPLIT_HELDOUT, SPLIT_TRAIN).astype(np.int8)
     # A per-clip draw keyed on the name keeps the split of a clip stable when the clip list changes.
     for i, c in enumerate(clips):
-        if splits[i] == SPLIT_TRAIN:
+        if not held[i]:
             r = np.random.default_rng([seed, _name_key(c.dataset + "/" + c.name)]).random()
             if r < RANDOM_VAL_FRACTION:
                 splits[i] = SPLIT_RANDOM_VAL
@@ -148,11 +158,15 @@ _FRAME_KEYS = ("cond", "x", "joints", "local_rot", "root", "devices")
 def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
           clips: Optional[Sequence[ClipSource]] = None, seed: int = 0, log=print,
           amass_up: str = "z", amass_heldout: Sequence[str] = (), heldout_heights: Sequence[float] = (),
-          only_split: Optional[int] = None) -> Dict[str, object]:
+          only_split: Optional[int] = None, train_heldout: bool = False) -> Dict[str, object]:
     """``amass_up`` is the up axis of the AMASS-style clips among ``clips``; ``amass_heldout`` (the
     patterns that chose their held-out split) is only recorded in the metadata. ``heldout_heights`` adds, for
     every held-out clip, its motion on the clip's own body uniformly scaled to each height (variants 1..n);
-    ``only_split`` keeps the clips of that split only."""
+    ``only_split`` keeps the clips of that split only. ``train_heldout`` (the release model's cache) trains on
+    the held-out clips too, with body variants like every train clip; ``clip_heldout_style`` still marks them,
+    so figures on them can be reported as no longer held-out."""
+    if train_heldout and heldout_heights:
+        raise SystemExit("--train-heldout leaves no held-out split for --heldout-heights")
     for h in heldout_heights:
         if not (np.isfinite(h) and body.HEIGHT_MARGIN < h < 3.0):
             raise ValueError(f"held-out body height {h} m is not a human height")
@@ -160,12 +174,12 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
     if not clips:
         raise SystemExit(f"no BVH clips under {data_root} and no AMASS clips")
     amass.world_to_unity(amass_up)  # a wrong axis fails here, not once per clip
-    splits = assign_splits(clips, seed)
+    splits = assign_splits(clips, seed, train_heldout)
     used = int(np.sum(splits == only_split)) if only_split is not None else len(clips)
     skeletons: Dict[str, SkeletonMap] = {}
     frames: Dict[str, List[np.ndarray]] = {k: [] for k in _FRAME_KEYS}
     meta: Dict[str, list] = {k: [] for k in ("start", "len", "split", "body", "name", "dataset", "style",
-                                             "action", "variant", "height", "source_fps")}
+                                             "action", "variant", "height", "source_fps", "heldout_style")}
     total = 0
     failed = []
     t0 = time.time()
@@ -220,6 +234,7 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
             meta["variant"].append(v)
             meta["height"].append(body.height(m.offsets))
             meta["source_fps"].append(fps)
+            meta["heldout_style"].append(is_heldout_clip(c))
             total += n
         if (i + 1) % 100 == 0 or i + 1 == len(clips):
             el = time.time() - t0
@@ -240,6 +255,7 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
         "format": "egomdm-dataset", "version": FORMAT_VERSION, "fps": retarget.TARGET_FPS, "variants": variants,
         "seed": seed, "frames": total, "clips": used, "failed": failed, "splits": stats,
         "heldout_heights": [float(h) for h in heldout_heights], "only_split": only_split,
+        "train_heldout": bool(train_heldout),
         "split_codes": {"train": 0, "heldout": 1, "random-val": 2},
         "heldout_styles": {k: list(v) for k, v in HELDOUT_STYLES.items()},
         "augmentation": {"height_range": list(augment.HEIGHT_RANGE), "group_range": list(augment.GROUP_RANGE),
@@ -267,6 +283,7 @@ def build(out: str, variants: int = 3, data_root: str = DEFAULT_DATA_ROOT,
         "clip_variant": np.array(meta["variant"], dtype=np.int32),
         "clip_height": np.array(meta["height"], dtype=np.float32),
         "clip_source_fps": np.array(meta["source_fps"], dtype=np.float32),
+        "clip_heldout_style": np.array(meta["heldout_style"], dtype=bool),
         "meta_json": np.array(json.dumps(info)),
     })
     os.makedirs(os.path.dirname(os.path.abspath(out)) or ".", exist_ok=True)
@@ -310,6 +327,9 @@ def main(argv=None) -> int:
                    help="also each held-out clip on its body scaled to these heights in metres (proportions kept)")
     b.add_argument("--only", choices=("train", "heldout", "random-val"), default=None,
                    help="keep the clips of one split only (e.g. a small held-out cache for --heldout-heights)")
+    b.add_argument("--train-heldout", action="store_true",
+                   help="the release cache: the held-out styles join the train split, body variants and all "
+                        "(random-val unchanged)")
     args = ap.parse_args(argv)
     clips = discover(args.data_root)
     extra = discover_amass(args.amass, args.amass_heldout) if args.amass else []
@@ -320,7 +340,7 @@ def main(argv=None) -> int:
     only = {"train": SPLIT_TRAIN, "heldout": SPLIT_HELDOUT, "random-val": SPLIT_RANDOM_VAL}.get(args.only)
     build(args.out, variants=args.variants, data_root=args.data_root, clips=clips + extra, seed=args.seed,
           amass_up=args.amass_up, amass_heldout=args.amass_heldout, heldout_heights=args.heldout_heights,
-          only_split=only)
+          only_split=only, train_heldout=args.train_heldout)
     return 0
 
 

@@ -90,6 +90,37 @@ def test_split_assignment_is_stable_and_about_five_percent():
     assert 0.035 < frac < 0.065
 
 
+def test_train_heldout_moves_the_heldout_styles_into_training_and_keeps_random_val():
+    styles = [("bandai", "normal"), ("bandai", "elderly"), ("bandai", "youthful"), ("cmu", "martial"), ("cmu", "salsa")]
+    clips = [dataset.ClipSource(ds, "", f"{st}_{i:03d}", st, "walk") for i in range(400) for ds, st in styles]
+    clips.append(dataset.ClipSource("amass", "", "HumanEva/S1/walk", "HumanEva", "S1", heldout=True))
+    held = np.array([c.style in ("elderly", "youthful", "martial") or c.heldout for c in clips])
+    validation = dataset.assign_splits(clips, seed=0)
+    release = dataset.assign_splits(clips, seed=0, train_heldout=True)
+    np.testing.assert_array_equal(validation[held], dataset.SPLIT_HELDOUT)
+    np.testing.assert_array_equal(release[held], dataset.SPLIT_TRAIN)
+    np.testing.assert_array_equal(release[~held], validation[~held])  # the same random-val clips
+    assert np.sum(release == dataset.SPLIT_RANDOM_VAL) > 0 and not np.any(release == dataset.SPLIT_HELDOUT)
+
+
+def test_release_cache_gives_heldout_clips_body_variants_and_marks_them(tmp_path):
+    if not os.path.isdir(DATA):
+        pytest.skip("mocap not unpacked")
+    clips = [c for c in dataset.discover(DATA) if c.name in WANTED[:2]]  # one train clip, one held-out clip
+    out = str(tmp_path / "release.npz")
+    dataset.build(out, variants=2, data_root=DATA, clips=clips, log=lambda *a, **k: None, train_heldout=True)
+    d = dataset.load(out)
+    assert d["meta"]["train_heldout"] is True
+    assert np.all(d["clip_split"] == dataset.SPLIT_TRAIN)
+    youthful = d["clip_name"] == "dataset-2_walk_youthful_001"
+    assert sorted(d["clip_variant"][youthful]) == [0, 1, 2]
+    np.testing.assert_array_equal(d["clip_heldout_style"], youthful)
+    assert len(set(np.round(d["clip_height"][youthful], 3))) == 3  # new bodies, not copies
+    with pytest.raises(SystemExit, match="heldout-heights"):
+        dataset.build(out, data_root=DATA, clips=clips, train_heldout=True, heldout_heights=(1.5,),
+                      log=lambda *a, **k: None)
+
+
 def test_cli_smoke(tmp_path):
     if not os.path.isdir(DATA):
         pytest.skip("mocap not unpacked")

@@ -101,13 +101,15 @@ def test_config_refuses_out_of_range():
         T.apply_grip_jitter(C.load_config(None, {"devices": {"grip_jitter": {"position_cm": 2}}}), T.synthetic_data(clips=4))
 
 
-def test_the_release_config_jitters_and_the_bundled_ones_do_not():
+def test_the_release_config_jitters_and_trains_on_the_release_cache_and_the_others_do_not():
     rel = C.load_config(C.resolve_path("Training~/configs/release.json"))
     assert rel.devices.grip_jitter.enabled and rel.devices.grip_jitter.position_cm == 3.0
     assert rel.devices.grip_jitter.rotation_deg == 20.0
     for name in ("default", "regression", "tiny"):
         assert not C.load_config(C.resolve_path(f"Training~/configs/{name}.json")).devices.grip_jitter.enabled
-    # Apart from the jitter (and its name), the release recipe is the bundled one.
+    # Apart from the jitter, its data and its name, the release recipe is the validation model's (default.json).
     d, r = C.to_dict(C.load_config(C.resolve_path("Training~/configs/default.json"))), C.to_dict(rel)
-    d.pop("name"), r.pop("name"), d.pop("devices"), r.pop("devices")
+    assert d["cache"].endswith("dataset-v2.npz") and r["cache"].endswith("dataset-release.npz")
+    for k in ("name", "devices", "cache"):
+        d.pop(k), r.pop(k)
     assert d == r
