@@ -39,7 +39,7 @@ namespace EgoMDM.Runtime.Tests
             Assert.AreEqual(validationParameters, releaseParameters, "the release model keeps the validation model's size and speed budget");
             using var a = OnnxMotionModel.Load(ValidationFolder);
             using var b = OnnxMotionModel.Load(BundledModel.ModelFolder());
-            var cond = new float[a.ConditionSize];
+            var cond = new float[a.InputSize];
             for (int i = 0; i < cond.Length; i++) cond[i] = 0.1f * ((i % 7) - 3);
             var h = new float[a.StateSize];
             float[] ctxA = new float[a.ContextSize], ctxB = new float[b.ContextSize];
