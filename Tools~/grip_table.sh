@@ -10,21 +10,17 @@
 #   model here (the release cache keeps the same random-val clips out of training);
 # - grip24: the 24 sessions of Documentation~/controllers.md (the 10 Bandai actions in elderly and youthful,
 #   take 002, and CMU martial 03, 05, 06, 08; first 10 s), held out from the validation model only.
-# Needs the shared mocap beside the package; reuses Tools~/model_figures.sh's cache and sessions.
+# Needs the shared mocap beside the package; shares the cache and split sessions of model_figures.sh
+# (Tools~/figures_common.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 models=("$@")
 [ ${#models[@]} -gt 0 ] || models=(Training~/models/egomdm-v7 Runtime/Models)
-py=/usr/bin/python3
-export PYTHONPATH="$root/Training~" OMP_NUM_THREADS=1
-sessions=Training~/cache/sessions
+source Tools~/figures_common.sh
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
-bash Tools~/unpack_mocap.sh
-if [ ! -f "$sessions/random-val/.complete" ]; then
-  bash Tools~/model_figures.sh Training~/models/egomdm-v7 >/dev/null  # builds the cache and the split sessions
-fi
+ensure_split_sessions
 if [ ! -f "$sessions/grip24/.complete" ]; then
   rm -rf "$sessions/grip24"
   bvh=()
@@ -36,8 +32,7 @@ if [ ! -f "$sessions/grip24/.complete" ]; then
   "$py" -m egomdm_train.make_sessions --bvh "${bvh[@]}" --max-seconds 10 --out "$sessions/grip24" >/dev/null
   touch "$sessions/grip24/.complete"
 fi
-dotnet build -c Release DotNet~/EgoMDM.Cli -v q -nologo >/dev/null
-cli() { dotnet run -c Release --no-build --project DotNet~/EgoMDM.Cli -- "$@"; }
+build_cli
 results="$scratch/results.tsv"
 for set in random-val grip24; do
   for cm in 0 3 6; do

@@ -17,31 +17,16 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 models=("$@")
 [ ${#models[@]} -gt 0 ] || models=(Runtime/Models)
-py=/usr/bin/python3
-export PYTHONPATH="$root/Training~" OMP_NUM_THREADS=1
-cache=Training~/cache/dataset-v2.npz
-sessions=Training~/cache/sessions
+source Tools~/figures_common.sh
 out=out/figures
-bash Tools~/unpack_mocap.sh
-if [ ! -f "$cache" ]; then
-  mkdir -p Training~/cache
-  "$py" -m egomdm_train.dataset build --out "$cache" --variants 3
-fi
-for split in heldout random-val; do
-  if [ ! -f "$sessions/$split/.complete" ]; then
-    rm -rf "$sessions/$split"
-    "$py" -m egomdm_train.make_sessions --data "$cache" --split "$split" --out "$sessions/$split" >/dev/null
-    touch "$sessions/$split/.complete"
-  fi
-done
+ensure_split_sessions
 mkdir -p "$out"
-dotnet build -c Release DotNet~/EgoMDM.Cli -v q -nologo >/dev/null
+build_cli
 for model in "${models[@]}"; do
   name="$(basename "$model")"
   for split in heldout random-val; do
     report="$out/$name-$split.json"
-    dotnet run -c Release --no-build --project DotNet~/EgoMDM.Cli -- eval "$sessions/$split" --model "$model" --json \
-      >"$report" 2>/dev/null
+    cli eval "$sessions/$split" --model "$model" --json >"$report" 2>/dev/null
     "$py" - "$report" "$model" "$split" <<'EOF'
 import json, sys
 r = json.load(open(sys.argv[1]))

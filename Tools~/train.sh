@@ -23,12 +23,7 @@ case "$which" in
   release) config=release.json; name=egomdm-release; cache=dataset-release.npz; build_flags=(--train-heldout); out=Runtime/Models; export_flags=() ;;
   *) echo "usage: bash Tools~/train.sh validation|release [TRAIN_ARGS...]" >&2; exit 2 ;;
 esac
-py=/usr/bin/python3
-export PYTHONPATH="$root/Training~" OMP_NUM_THREADS=1
-bash Tools~/unpack_mocap.sh
-if [ ! -f "Training~/cache/$cache" ]; then
-  mkdir -p Training~/cache
-  "$py" -m egomdm_train.dataset build --out "Training~/cache/$cache" --variants 3 "${build_flags[@]}"
-fi
+source Tools~/figures_common.sh
+ensure_cache "$cache" "${build_flags[@]}"
 "$py" -m egomdm_train.train --config "Training~/configs/$config" --name "$name" "$@"
 "$py" -m egomdm_train.export --run "Training~/runs/$name" --out "$out" "${export_flags[@]}"
